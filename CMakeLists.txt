@@ -1,0 +1,94 @@
+cmake_minimum_required(VERSION 3.18)
+project(auvplan VERSION 0.1.0 LANGUAGES CXX)
+
+# One build for C++ users (library, tests, examples, install/export) and for the Python wheel
+# (scikit-build-core sets SKBUILD and builds only the library and the bindings).
+get_directory_property(_auvplan_has_parent PARENT_DIRECTORY)
+if(_auvplan_has_parent OR DEFINED SKBUILD)
+  set(_auvplan_top OFF)
+else()
+  set(_auvplan_top ON)
+endif()
+option(AUVPLAN_BUILD_TESTS "Build the C++ tests" ${_auvplan_top})
+option(AUVPLAN_BUILD_EXAMPLES "Build the C++ examples" ${_auvplan_top})
+option(AUVPLAN_BUILD_PYTHON "Build the Python bindings" OFF)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(NLopt 2.7 REQUIRED)
+# Debian's libnlopt-cxx-dev config names its target NLopt::nlopt_cxx (C API included);
+# libnlopt-dev's names it NLopt::nlopt. Either serves: auvplan uses the C API only.
+if(TARGET NLopt::nlopt)
+  set(AUVPLAN_NLOPT_TARGET NLopt::nlopt)
+elseif(TARGET NLopt::nlopt_cxx)
+  set(AUVPLAN_NLOPT_TARGET NLopt::nlopt_cxx)
+else()
+  message(FATAL_ERROR "NLopt found at ${NLopt_DIR} but it defines neither NLopt::nlopt nor NLopt::nlopt_cxx")
+endif()
+
+configure_file(cmake/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/auvplan/version.hpp @ONLY)
+
+add_library(auvplan
+  cpp/src/bspline.cpp
+  cpp/src/current.cpp
+  cpp/src/firefly.cpp
+  cpp/src/graph.cpp
+  cpp/src/kinematics.cpp
+  cpp/src/nlopt_solver.cpp
+  cpp/src/optimizer.cpp
+  cpp/src/solvers.cpp
+  cpp/src/test_functions.cpp
+  cpp/src/vehicle.cpp
+)
+add_library(auvplan::auvplan ALIAS auvplan)
+target_compile_features(auvplan PUBLIC cxx_std_17)
+set_target_properties(auvplan PROPERTIES CXX_EXTENSIONS OFF POSITION_INDEPENDENT_CODE ON
+  VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
+target_include_directories(auvplan PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/cpp/include>
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(auvplan PUBLIC Eigen3::Eigen PRIVATE ${AUVPLAN_NLOPT_TARGET})
+target_compile_options(auvplan PRIVATE -Wall -Wextra -Wpedantic)
+
+if(AUVPLAN_BUILD_PYTHON)
+  add_subdirectory(bindings)
+endif()
+
+if(NOT DEFINED SKBUILD)
+  include(GNUInstallDirs)
+  include(CMakePackageConfigHelpers)
+  install(TARGETS auvplan EXPORT auvplanTargets
+    ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+    LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+    RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
+    INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  install(DIRECTORY cpp/include/auvplan DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  install(FILES ${CMAKE_CURRENT_BINARY_DIR}/generated/auvplan/version.hpp
+    DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/auvplan)
+  set(_cfgdir ${CMAKE_INSTALL_LIBDIR}/cmake/auvplan)
+  install(EXPORT auvplanTargets NAMESPACE auvplan:: DESTINATION ${_cfgdir})
+  configure_package_config_file(cmake/auvplanConfig.cmake.in
+    ${CMAKE_CURRENT_BINARY_DIR}/auvplanConfig.cmake INSTALL_DESTINATION ${_cfgdir})
+  write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/auvplanConfigVersion.cmake
+    COMPATIBILITY SameMinorVersion)
+  install(FILES ${CMAKE_CURRENT_BINARY_DIR}/auvplanConfig.cmake
+    ${CMAKE_CURRENT_BINARY_DIR}/auvplanConfigVersion.cmake DESTINATION ${_cfgdir})
+endif()
+
+if(AUVPLAN_BUILD_EXAMPLES)
+  add_executable(auvplan_example_vehicle examples/vehicle_leg.cpp)
+  target_link_libraries(auvplan_example_vehicle PRIVATE auvplan::auvplan)
+  target_compile_options(auvplan_example_vehicle PRIVATE -Wall -Wextra -Wpedantic)
+endif()
+
+if(AUVPLAN_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests/cpp)
+  if(AUVPLAN_BUILD_EXAMPLES)
+    add_test(NAME example.vehicle_leg COMMAND auvplan_example_vehicle)
+  endif()
+endif()

@@ -1,0 +1,15 @@
+#pragma once
+// Everything public in one include.
+#include "auvplan/bspline.hpp"
+#include "auvplan/current.hpp"
+#include "auvplan/error.hpp"
+#include "auvplan/firefly.hpp"
+#include "auvplan/graph.hpp"
+#include "auvplan/kinematics.hpp"
+#include "auvplan/nlopt_solver.hpp"
+#include "auvplan/optimizer.hpp"
+#include "auvplan/solvers.hpp"
+#include "auvplan/test_functions.hpp"
+#include "auvplan/units.hpp"
+#include "auvplan/vehicle.hpp"
+#include "auvplan/version.hpp"

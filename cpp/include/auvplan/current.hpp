@@ -1,0 +1,129 @@
+#pragma once
+// Ocean current fields: horizontal water velocity (u east, v north) in m/s as a function of
+// position and time. Fields are immutable after construction and safe to share across threads.
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace auvplan {
+
+/// Horizontal current (u, v) in m/s.
+using Velocity2 = Eigen::Vector2d;
+
+/// A 2D (depth-independent) current field, possibly time-varying.
+class CurrentField {
+public:
+    virtual ~CurrentField() = default;
+
+    /// The current at (x, y, z) and time t (s). z is accepted for a uniform interface.
+    virtual Velocity2 velocity(double x, double y, double z, double t) const = 0;
+
+    /// True when the field does not depend on time (lets callers skip time bookkeeping).
+    virtual bool is_steady() const { return true; }
+
+    /// Batch form: points (m,2) or (m,3), one time for all; returns (m,2) rows (u, v).
+    Eigen::MatrixX2d velocity(const Eigen::Ref<const Eigen::MatrixXd>& points, double t = 0.0) const;
+    /// Batch form with a time per point: times has m entries.
+    Eigen::MatrixX2d velocity(const Eigen::Ref<const Eigen::MatrixXd>& points,
+                              const Eigen::Ref<const Eigen::VectorXd>& times) const;
+};
+
+/// The same current everywhere and always.
+class UniformCurrentField final : public CurrentField {
+public:
+    UniformCurrentField(double u, double v);
+    using CurrentField::velocity;
+    Velocity2 velocity(double x, double y, double z, double t) const override;
+
+    double u() const { return u_; }
+    double v() const { return v_; }
+
+private:
+    double u_, v_;
+};
+
+/// Options of LambVortexField::random.
+struct LambVortexOptions {
+    int n_vortices = 11;                   ///< number of vortices (paper: 11)
+    double extent_x = 10000.0;             ///< centres uniform in [0, extent_x] (m)
+    double extent_y = 10000.0;             ///< centres uniform in [0, extent_y] (m)
+    double radius_min = 500.0;             ///< vortex radius ρ range (m)
+    double radius_max = 1500.0;
+    double vehicle_speed = 5.5 * 1852.0 / 3600.0;  ///< the vehicle speed the peak refers to (m/s)
+    double peak_speed_ratio = 0.5;         ///< the field's peak speed / vehicle_speed
+    std::uint64_t seed = 0;
+
+    void validate() const;
+};
+
+/// A superposition of Lamb vortices (eq. 4; Garau et al. 2006). One vortex at (x0, y0) with
+/// radius ρ and circulation Γ gives, at r² = (x-x0)² + (y-y0)²,
+///   u = -Γ (y-y0) / (2π r²) (1 - exp(-r²/ρ²)),  v = Γ (x-x0) / (2π r²) (1 - exp(-r²/ρ²)),
+/// and exactly 0 at its centre. Its peak speed is ≈ 0.101568 Γ/ρ at r ≈ 1.12091 ρ.
+class LambVortexField final : public CurrentField {
+public:
+    /// centers (n,2) in m, radii (n) in m (> 0), circulations (n) in m²/s (any sign).
+    LambVortexField(Eigen::MatrixX2d centers, Eigen::VectorXd radii, Eigen::VectorXd circulations);
+
+    /// A seeded random field: centres uniform in the extent, radii uniform in the range, random
+    /// signs; the circulations are then scaled together so that the largest speed on a 100 x 100
+    /// grid over the extent (the paper's sampling) equals peak_speed_ratio * vehicle_speed.
+    static LambVortexField random(const LambVortexOptions& options);
+
+    using CurrentField::velocity;
+    Velocity2 velocity(double x, double y, double z, double t) const override;
+
+    const Eigen::MatrixX2d& centers() const { return centers_; }
+    const Eigen::VectorXd& radii() const { return radii_; }
+    const Eigen::VectorXd& circulations() const { return circulations_; }
+
+    /// Peak speed of a single vortex: max over r of |Γ|/(2π r) (1 - exp(-r²/ρ²)).
+    static double single_vortex_peak_speed(double radius, double circulation);
+    /// The radius r/ρ at which a single vortex is fastest (≈ 1.12091).
+    static double peak_radius_ratio();
+
+private:
+    Eigen::MatrixX2d centers_;
+    Eigen::VectorXd radii_, circulations_;
+};
+
+/// What a gridded field returns outside its axes (space and time alike).
+enum class OutOfDomain {
+    Clamp,  ///< the value at the nearest point of the domain (default)
+    Zero,   ///< no current
+    Error,  ///< throw auvplan::DomainError
+};
+
+/// A current map on rectilinear axes: bilinear in (x, y), linear in t between snapshots.
+/// Axes must be strictly increasing and finite; values finite. With one snapshot the field is
+/// steady. u and v are stored as snapshots of (ny, nx) matrices: row j is y[j], column i is x[i].
+class GridCurrentField final : public CurrentField {
+public:
+    /// Steady: u, v are (ny, nx).
+    GridCurrentField(Eigen::VectorXd x, Eigen::VectorXd y, Eigen::MatrixXd u, Eigen::MatrixXd v,
+                     OutOfDomain policy = OutOfDomain::Clamp);
+    /// Time-varying: t has nt entries and u, v hold nt snapshots of (ny, nx).
+    GridCurrentField(Eigen::VectorXd x, Eigen::VectorXd y, Eigen::VectorXd t,
+                     std::vector<Eigen::MatrixXd> u, std::vector<Eigen::MatrixXd> v,
+                     OutOfDomain policy = OutOfDomain::Clamp);
+
+    using CurrentField::velocity;
+    Velocity2 velocity(double x, double y, double z, double t) const override;
+    bool is_steady() const override { return t_.size() <= 1; }
+
+    const Eigen::VectorXd& x() const { return x_; }
+    const Eigen::VectorXd& y() const { return y_; }
+    const Eigen::VectorXd& t() const { return t_; }
+    const std::vector<Eigen::MatrixXd>& u() const { return u_; }
+    const std::vector<Eigen::MatrixXd>& v() const { return v_; }
+    OutOfDomain policy() const { return policy_; }
+
+private:
+    Eigen::VectorXd x_, y_, t_;
+    std::vector<Eigen::MatrixXd> u_, v_;
+    OutOfDomain policy_;
+};
+
+}  // namespace auvplan

@@ -1,0 +1,213 @@
+#include "auvplan/kinematics.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "auvplan/detail/check.hpp"
+#include "auvplan/units.hpp"
+
+namespace auvplan {
+
+namespace {
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+/// Speed floor (fraction of V) standing in for the ground speed on unreachable segments, so
+/// that the cost stays finite and ordered for the optimisers.
+constexpr double kUnreachableSpeedFraction = 0.05;
+
+double wrap_angle(double a) { return std::remainder(a, 2.0 * units::kPi); }
+
+/// How far the current beats the vehicle on track direction d: 0 when reachable.
+double current_shortfall(const Eigen::Vector3d& d, const Velocity2& c, double speed) {
+    const double cd = c.x() * d.x() + c.y() * d.y();
+    const double cperp2 = std::max(0.0, c.squaredNorm() - cd * cd);
+    const double disc = speed * speed - cperp2;
+    if (disc < 0.0) return std::sqrt(cperp2) - speed + std::max(0.0, -cd);
+    return std::max(0.0, -(cd + std::sqrt(disc)));
+}
+
+/// ψ̇ by central differences of the unwrapped yaw over the given times (one-sided at the ends).
+Eigen::VectorXd yaw_rates(const Eigen::VectorXd& yaw, const Eigen::VectorXd& time) {
+    const Eigen::Index m = yaw.size();
+    Eigen::VectorXd rate = Eigen::VectorXd::Zero(m);
+    for (Eigen::Index k = 0; k < m; ++k) {
+        const Eigen::Index a = std::max<Eigen::Index>(k - 1, 0), b = std::min<Eigen::Index>(k + 1, m - 1);
+        const double dt = time(b) - time(a);
+        if (b > a && dt > 0.0) rate(k) = wrap_angle(yaw(b) - yaw(a)) / dt;
+    }
+    return rate;
+}
+
+double max_excess(const Eigen::VectorXd& values, double limit) {
+    if (!std::isfinite(limit) || values.size() == 0) return 0.0;
+    return std::max(0.0, values.cwiseAbs().maxCoeff() - limit);
+}
+}  // namespace
+
+CostModel cost_model_from_string(const std::string& name) {
+    if (name == "physical") return CostModel::Physical;
+    if (name == "paper") return CostModel::Paper;
+    detail::fail_argument("cost_model", "'" + name + "'", "unknown cost model; known: 'physical', 'paper'");
+}
+
+std::string to_string(CostModel model) { return model == CostModel::Physical ? "physical" : "paper"; }
+
+void PathCostOptions::validate() const {
+    detail::require_finite("start_time", start_time);
+    detail::require_non_negative("weight_surge", weight_surge);
+    detail::require_non_negative("weight_sway", weight_sway);
+    detail::require_non_negative("weight_pitch", weight_pitch);
+    detail::require_non_negative("weight_yaw_rate", weight_yaw_rate);
+    detail::require_non_negative("weight_crab", weight_crab);
+    detail::require_non_negative("weight_current", weight_current);
+}
+
+double ground_speed(const Eigen::Vector3d& d, const Velocity2& c, double speed) {
+    // |s d - c|² = V² with c horizontal and |d| = 1  =>  s² - 2 s (c·d) + |c|² - V² = 0.
+    const double cd = c.x() * d.x() + c.y() * d.y();
+    const double disc = speed * speed - c.squaredNorm() + cd * cd;
+    if (disc < 0.0) return std::numeric_limits<double>::quiet_NaN();
+    return cd + std::sqrt(disc);
+}
+
+PathEvaluation evaluate_path(const Eigen::Ref<const Eigen::MatrixX3d>& points, const CurrentField& field,
+                             const Vehicle& vehicle, const PathCostOptions& options) {
+    vehicle.validate();
+    options.validate();
+    const Eigen::Index m = points.rows();
+    if (m < 2) detail::fail_argument("points.shape[0]", m, "a path needs at least 2 samples");
+    if (!points.allFinite()) detail::fail_argument("points", "non-finite entry", "must be finite");
+    const double V = vehicle.speed;
+    const bool physical = options.model == CostModel::Physical;
+
+    // Segment geometry.
+    Eigen::VectorXd seg_length(m - 1);
+    Eigen::MatrixX3d seg_dir(m - 1, 3);
+    for (Eigen::Index k = 0; k + 1 < m; ++k) {
+        const Eigen::Vector3d delta = (points.row(k + 1) - points.row(k)).transpose();
+        seg_length(k) = delta.norm();
+        if (!(seg_length(k) > 0.0))
+            detail::fail_argument("points[" + std::to_string(k + 1) + "]", "a repeat of points[" + std::to_string(k) + "]",
+                                  "consecutive samples must differ");
+        seg_dir.row(k) = (delta / seg_length(k)).transpose();
+    }
+
+    PathEvaluation out;
+    PathStates& st = out.states;
+    st.position = points;
+    st.time.resize(m);
+    st.yaw.resize(m);
+    st.pitch.resize(m);
+    st.ground_velocity.resize(m, 3);
+    st.water_velocity.resize(m, 3);
+    st.current.resize(m, 2);
+    Eigen::VectorXd effective_time(m);  // equals st.time while reachable; finite always
+    out.length = seg_length.sum();
+
+    // Times: physical integrates dl/s with the current at each segment's midpoint, read at the
+    // time the vehicle gets there (estimated with the previous segment's ground speed); paper
+    // uses length / V.
+    bool reachable = true;
+    double t = options.start_time, t_eff = options.start_time, s_prev = V;
+    st.time(0) = effective_time(0) = t;
+    for (Eigen::Index k = 0; k + 1 < m; ++k) {
+        const double dl = seg_length(k);
+        if (!physical) {
+            t += dl / V;
+            t_eff = t;
+        } else {
+            const Eigen::Vector3d mid = 0.5 * (points.row(k) + points.row(k + 1)).transpose();
+            const double t_mid = field.is_steady() ? t_eff : t_eff + 0.5 * dl / s_prev;
+            const Velocity2 c = field.velocity(mid.x(), mid.y(), mid.z(), t_mid);
+            const Eigen::Vector3d d = seg_dir.row(k).transpose();
+            const double s = ground_speed(d, c, V);
+            if (s > 0.0) {
+                t += dl / s;
+                t_eff += dl / s;
+                s_prev = s;
+            } else {
+                reachable = false;
+                out.violations.current = std::max(out.violations.current, current_shortfall(d, c, V));
+                t = kInf;
+                t_eff += dl / (kUnreachableSpeedFraction * V);
+                s_prev = kUnreachableSpeedFraction * V;
+            }
+        }
+        st.time(k + 1) = t;
+        effective_time(k + 1) = t_eff;
+    }
+
+    // Per-sample states, with the track direction at a sample the mean of its two segments'.
+    for (Eigen::Index k = 0; k < m; ++k) {
+        Eigen::Vector3d d;
+        if (k == 0) d = seg_dir.row(0).transpose();
+        else if (k == m - 1) d = seg_dir.row(m - 2).transpose();
+        else {
+            d = (seg_dir.row(k - 1) + seg_dir.row(k)).transpose();
+            d = d.norm() > 1e-12 ? Eigen::Vector3d(d.normalized()) : Eigen::Vector3d(seg_dir.row(k).transpose());
+        }
+        const Velocity2 c = field.velocity(points(k, 0), points(k, 1), points(k, 2), effective_time(k));
+        st.current.row(k) = c.transpose();
+        const Eigen::Vector3d c3(c.x(), c.y(), 0.0);
+        if (physical) {
+            const double s = ground_speed(d, c, V);
+            Eigen::Vector3d w = (s > 0.0) ? Eigen::Vector3d(s * d - c3) : Eigen::Vector3d(V * d);
+            st.ground_velocity.row(k) = ((s > 0.0) ? Eigen::Vector3d(s * d) : Eigen::Vector3d(w + c3)).transpose();
+            st.water_velocity.row(k) = w.transpose();
+            st.yaw(k) = std::atan2(w.y(), w.x());
+            st.pitch(k) = std::atan2(-w.z(), std::hypot(w.x(), w.y()));
+        } else {
+            // Eq. 6 as written: ψ and θ of the path tangent, the current added to the
+            // horizontal components. Its v_z = V sinθ points up; stored here in the z-down frame.
+            const double psi = std::atan2(d.y(), d.x());
+            const double theta = std::atan2(-d.z(), std::hypot(d.x(), d.y()));
+            st.yaw(k) = psi;
+            st.pitch(k) = theta;
+            st.ground_velocity.row(k) << V * std::cos(theta) * std::cos(psi) + c.x(),
+                V * std::cos(theta) * std::sin(psi) + c.y(), -V * std::sin(theta);
+            st.water_velocity.row(k) = (V * d).transpose();
+        }
+    }
+    st.yaw_rate = yaw_rates(st.yaw, effective_time);
+
+    Violations& viol = out.violations;
+    viol.pitch = max_excess(st.pitch, vehicle.pitch_max);
+    viol.yaw_rate = max_excess(st.yaw_rate, vehicle.yaw_rate_max);
+    double penalty = options.weight_pitch * viol.pitch + options.weight_yaw_rate * viol.yaw_rate;
+    if (physical) {
+        if (std::isfinite(vehicle.crab_angle_max)) {
+            Eigen::VectorXd crab(m);
+            for (Eigen::Index k = 0; k < m; ++k) {
+                const Eigen::Vector3d w = st.water_velocity.row(k).transpose();
+                const Eigen::Vector3d g = st.ground_velocity.row(k).transpose();
+                const double denom = w.norm() * g.norm();
+                crab(k) = denom > 0.0 ? std::acos(std::clamp(w.dot(g) / denom, -1.0, 1.0)) : 0.0;
+            }
+            viol.crab = max_excess(crab, vehicle.crab_angle_max);
+        }
+        penalty += options.weight_crab * viol.crab + options.weight_current * viol.current;
+    } else {
+        if (std::isfinite(vehicle.surge_max) && m > 0)
+            viol.surge = std::max(0.0, st.ground_velocity.col(0).maxCoeff() - vehicle.surge_max);
+        viol.sway = max_excess(st.ground_velocity.col(1), vehicle.sway_max);
+        penalty += options.weight_surge * viol.surge + options.weight_sway * viol.sway;
+    }
+    out.travel_time = reachable ? t - options.start_time : kInf;
+    out.cost = (t_eff - options.start_time) + penalty;
+    out.feasible = reachable && viol.total() == 0.0;
+    return out;
+}
+
+double straight_leg_time(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const CurrentField& field,
+                         double speed, double start_time, int samples) {
+    if (samples < 1) detail::fail_argument("samples", samples, "must be at least 1");
+    Eigen::MatrixX3d points(samples + 1, 3);
+    for (int i = 0; i <= samples; ++i) points.row(i) = (a + (b - a) * (static_cast<double>(i) / samples)).transpose();
+    PathCostOptions options;
+    options.start_time = start_time;
+    return evaluate_path(points, field, Vehicle::unconstrained(speed), options).travel_time;
+}
+
+}  // namespace auvplan

@@ -1,0 +1,25 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+set(AUVPLAN_CPP_TESTS bspline current error graph kinematics optimizers units vehicle)
+foreach(name IN LISTS AUVPLAN_CPP_TESTS)
+  add_executable(test_${name} test_${name}.cpp)
+  target_link_libraries(test_${name} PRIVATE auvplan::auvplan GTest::gtest GTest::gtest_main)
+  target_compile_options(test_${name} PRIVATE -Wall -Wextra -Wpedantic)
+  gtest_discover_tests(test_${name} TEST_PREFIX "${name}.")
+endforeach()
+find_package(Threads REQUIRED)
+target_link_libraries(test_optimizers PRIVATE Threads::Threads)
+
+# A consumer project builds against a staged install through find_package(auvplan).
+set(_stage ${CMAKE_BINARY_DIR}/export_stage)
+add_test(NAME cmake_export.install
+  COMMAND ${CMAKE_COMMAND} --install ${CMAKE_BINARY_DIR} --prefix ${_stage})
+add_test(NAME cmake_export.consumer
+  COMMAND ${CMAKE_CTEST_COMMAND} --build-and-test
+    ${PROJECT_SOURCE_DIR}/tests/cmake_export ${CMAKE_BINARY_DIR}/export_consumer
+    --build-generator ${CMAKE_GENERATOR}
+    --build-options -DCMAKE_PREFIX_PATH=${_stage} -DCMAKE_BUILD_TYPE=Release
+    --test-command consumer)
+set_tests_properties(cmake_export.install PROPERTIES FIXTURES_SETUP auvplan_stage)
+set_tests_properties(cmake_export.consumer PROPERTIES FIXTURES_REQUIRED auvplan_stage)
