@@ -166,7 +166,9 @@ Result NloptOptimizer::solve(const Problem& problem) const {
         case NLOPT_MAXEVAL_REACHED: result.status = Status::MaxEvaluations; break;
         case NLOPT_MAXTIME_REACHED: result.status = Status::TimeLimit; break;
         case NLOPT_FORCED_STOP: result.status = st.budget_spent ? Status::MaxEvaluations : Status::Stopped; break;
-        case NLOPT_ROUNDOFF_LIMITED:
+        // BOBYQA and friends report roundoff once they have converged to machine precision;
+        // NLopt documents the result as still useful.
+        case NLOPT_ROUNDOFF_LIMITED: result.status = Status::Converged; break;
         case NLOPT_FAILURE: result.status = Status::Failure; break;
         case NLOPT_INVALID_ARGS:
         case NLOPT_OUT_OF_MEMORY:

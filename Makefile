@@ -1,0 +1,52 @@
+# make test: the whole set-up on a fresh Debian 12 machine, then every test.
+#   1. Debian packages (compiler, Eigen, NLopt, GoogleTest) when missing
+#   2. a virtual environment in .venv with the Python build and test tools
+#   3. C++ build + ctest (unit tests, the example, the find_package consumer)
+#   4. pip install . (the wheel) + pytest
+SHELL := /bin/bash
+PYTHON ?= python3
+VENV ?= .venv
+BUILD ?= build/cpp
+JOBS ?= $(shell nproc)
+DEB_PACKAGES := g++ libeigen3-dev libnlopt-cxx-dev libgtest-dev
+PY_TOOLS := numpy pytest "scikit-build-core>=0.10" "pybind11>=2.12" cmake ninja
+SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
+
+.PHONY: test deps venv cpp cpp-test python python-test bench clean
+
+test: cpp-test python-test
+
+deps:
+	@missing=$$(for p in $(DEB_PACKAGES); do dpkg -s $$p >/dev/null 2>&1 || echo $$p; done); \
+	if [ -n "$$missing" ]; then \
+	  echo "installing Debian packages: $$missing"; \
+	  $(SUDO) apt-get update -qq && DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get install -y -qq $$missing; \
+	fi
+
+$(VENV)/.tools: pyproject.toml
+	$(PYTHON) -m venv $(VENV)
+	$(VENV)/bin/python -m pip install -q --upgrade pip
+	$(VENV)/bin/python -m pip install -q $(PY_TOOLS)
+	touch $@
+
+venv: $(VENV)/.tools
+
+cpp: deps venv
+	$(VENV)/bin/cmake -S . -B $(BUILD) -G Ninja -DCMAKE_MAKE_PROGRAM=$(abspath $(VENV))/bin/ninja -DAUVPLAN_BUILD_TESTS=ON
+	$(VENV)/bin/cmake --build $(BUILD) -j $(JOBS)
+
+cpp-test: cpp
+	cd $(BUILD) && PATH=$(abspath $(VENV))/bin:$$PATH ctest -j $(JOBS) --output-on-failure
+
+python: deps venv
+	PATH=$(abspath $(VENV))/bin:$$PATH $(VENV)/bin/python -m pip install -q --no-build-isolation .
+
+python-test: python
+	$(VENV)/bin/python -m pytest -q
+
+bench: python
+	$(VENV)/bin/python -m pip install -q ".[bench]"
+	$(VENV)/bin/python benchmarks/optimizers.py
+
+clean:
+	rm -rf build $(VENV)

@@ -1,0 +1,136 @@
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include "auvplan/current.hpp"
+#include "convert.hpp"
+
+namespace py = pybind11;
+using namespace auvplan;
+using namespace auvplan::glue;
+
+namespace {
+
+OutOfDomain policy_from(const std::string& name) {
+    if (name == "clamp") return OutOfDomain::Clamp;
+    if (name == "zero") return OutOfDomain::Zero;
+    if (name == "error") return OutOfDomain::Error;
+    throw std::invalid_argument("out_of_domain = '" + name + "': unknown policy; known: 'clamp', 'zero', 'error'");
+}
+
+std::string policy_name(OutOfDomain p) {
+    return p == OutOfDomain::Clamp ? "clamp" : p == OutOfDomain::Zero ? "zero" : "error";
+}
+
+/// (ny, nx) or (nt, ny, nx) numpy -> snapshots of Eigen (ny, nx).
+std::vector<Eigen::MatrixXd> snapshots(py::handle obj, const std::string& name, bool timed) {
+    auto a = to_float_array(obj, name);
+    const long want = timed ? 3 : 2;
+    if (a.ndim() != want)
+        bad(name, obj, timed ? "must be (nt, ny, nx) when t is given, got " + std::to_string(a.ndim()) + " dimension(s)"
+                             : "must be (ny, nx) (or (nt, ny, nx) with t), got " + std::to_string(a.ndim()) +
+                                   " dimension(s)");
+    const long nt = timed ? a.shape(0) : 1, ny = a.shape(want - 2), nx = a.shape(want - 1);
+    std::vector<Eigen::MatrixXd> out(static_cast<std::size_t>(nt), Eigen::MatrixXd(ny, nx));
+    const double* p = a.data();
+    for (long k = 0; k < nt; ++k)
+        for (long j = 0; j < ny; ++j)
+            for (long i = 0; i < nx; ++i) out[static_cast<std::size_t>(k)](j, i) = p[(k * ny + j) * nx + i];
+    return out;
+}
+
+py::array_t<double> batch_velocity(const CurrentField& f, py::handle points, py::handle t) {
+    const Eigen::MatrixXd p = to_matrix(points, "points", 2, 3);
+    Eigen::MatrixX2d v;
+    auto np = py::module_::import("numpy");
+    if (np.attr("ndim")(t).cast<int>() == 0) {
+        const double time = to_double(t, "t");
+        py::gil_scoped_release release;
+        v = f.velocity(p, time);
+    } else {
+        const Eigen::VectorXd times = to_vector(t, "t", p.rows());
+        py::gil_scoped_release release;
+        v = f.velocity(p, times);
+    }
+    return to_numpy(v);
+}
+
+}  // namespace
+
+void bind_current(py::module_& m) {
+    py::class_<CurrentField, std::shared_ptr<CurrentField>>(m, "CurrentField",
+                                                            "A 2D current field (u east, v north, m/s)")
+        .def("velocity", &batch_velocity, py::arg("points"), py::arg("t") = 0.0,
+             "Current at points (m,2|3) at time t (scalar, or one per point): (m,2) array of (u, v)")
+        .def_property_readonly("is_steady", &CurrentField::is_steady);
+
+    py::class_<UniformCurrentField, CurrentField, std::shared_ptr<UniformCurrentField>>(m, "UniformCurrentField")
+        .def(py::init([](py::object u, py::object v) {
+                 return std::make_shared<UniformCurrentField>(to_double(u, "u"), to_double(v, "v"));
+             }),
+             py::arg("u"), py::arg("v"))
+        .def_property_readonly("u", &UniformCurrentField::u)
+        .def_property_readonly("v", &UniformCurrentField::v)
+        .def("__repr__", [](const UniformCurrentField& f) {
+            return "UniformCurrentField(u=" + std::to_string(f.u()) + ", v=" + std::to_string(f.v()) + ")";
+        });
+
+    const LambVortexOptions d;
+    py::class_<LambVortexField, CurrentField, std::shared_ptr<LambVortexField>>(
+        m, "LambVortexField", "Superposed Lamb vortices (eq. 4): centers (n,2) m, radii (n,) m, circulations (n,) m²/s")
+        .def(py::init([](py::object centers, py::object radii, py::object circulations) {
+                 const Eigen::MatrixXd c = to_matrix(centers, "centers", 2);
+                 return std::make_shared<LambVortexField>(c, to_vector(radii, "radii"),
+                                                          to_vector(circulations, "circulations"));
+             }),
+             py::arg("centers"), py::arg("radii"), py::arg("circulations"))
+        .def_static(
+            "random",
+            [](py::object n_vortices, py::object extent, py::object seed, py::object radius_range,
+               py::object peak_speed_ratio, py::object vehicle_speed) {
+                LambVortexOptions o;
+                o.n_vortices = static_cast<int>(to_long(n_vortices, "n_vortices"));
+                const Eigen::VectorXd e = to_vector(extent, "extent", 2);
+                o.extent_x = e(0);
+                o.extent_y = e(1);
+                const long s = to_long(seed, "seed");
+                if (s < 0) bad("seed", seed, "must be non-negative");
+                o.seed = static_cast<std::uint64_t>(s);
+                const Eigen::VectorXd r = to_vector(radius_range, "radius_range", 2);
+                o.radius_min = r(0);
+                o.radius_max = r(1);
+                o.peak_speed_ratio = to_double(peak_speed_ratio, "peak_speed_ratio");
+                o.vehicle_speed = to_double(vehicle_speed, "vehicle_speed");
+                return std::make_shared<LambVortexField>(LambVortexField::random(o));
+            },
+            py::arg("n_vortices") = d.n_vortices, py::arg("extent") = std::vector<double>{d.extent_x, d.extent_y},
+            py::arg("seed") = 0, py::kw_only(),
+            py::arg("radius_range") = std::vector<double>{d.radius_min, d.radius_max},
+            py::arg("peak_speed_ratio") = d.peak_speed_ratio, py::arg("vehicle_speed") = d.vehicle_speed,
+            "Seeded random vortices in [0, extent]; circulations scaled so that the field's peak on a 100 x 100 "
+            "grid is peak_speed_ratio * vehicle_speed")
+        .def_property_readonly("centers", [](const LambVortexField& f) { return to_numpy(f.centers()); })
+        .def_property_readonly("radii", [](const LambVortexField& f) { return to_numpy_vector(f.radii()); })
+        .def_property_readonly("circulations", [](const LambVortexField& f) { return to_numpy_vector(f.circulations()); })
+        .def_static("single_vortex_peak_speed", &LambVortexField::single_vortex_peak_speed, py::arg("radius"),
+                    py::arg("circulation"))
+        .def_static("peak_radius_ratio", &LambVortexField::peak_radius_ratio);
+
+    py::class_<GridCurrentField, CurrentField, std::shared_ptr<GridCurrentField>>(
+        m, "GridCurrentField",
+        "A current map on increasing axes x (nx,), y (ny,): u, v (ny, nx), or with t (nt,) u, v (nt, ny, nx); "
+        "bilinear in space, linear in time; out_of_domain 'clamp' (default), 'zero' or 'error'")
+        .def(py::init([](py::object x, py::object y, py::object u, py::object v, py::object t,
+                         const std::string& out_of_domain) {
+                 const OutOfDomain policy = policy_from(out_of_domain);
+                 const bool timed = !t.is_none();
+                 const Eigen::VectorXd tv = timed ? to_vector(t, "t") : Eigen::VectorXd::Zero(1);
+                 return std::make_shared<GridCurrentField>(to_vector(x, "x"), to_vector(y, "y"), tv,
+                                                           snapshots(u, "u", timed), snapshots(v, "v", timed), policy);
+             }),
+             py::arg("x"), py::arg("y"), py::arg("u"), py::arg("v"), py::arg("t") = py::none(), py::kw_only(),
+             py::arg("out_of_domain") = "clamp")
+        .def_property_readonly("x", [](const GridCurrentField& f) { return to_numpy_vector(f.x()); })
+        .def_property_readonly("y", [](const GridCurrentField& f) { return to_numpy_vector(f.y()); })
+        .def_property_readonly("t", [](const GridCurrentField& f) { return to_numpy_vector(f.t()); })
+        .def_property_readonly("out_of_domain", [](const GridCurrentField& f) { return policy_name(f.policy()); });
+}

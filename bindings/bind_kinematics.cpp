@@ -1,0 +1,79 @@
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include "auvplan/kinematics.hpp"
+#include "convert.hpp"
+
+namespace py = pybind11;
+using namespace auvplan;
+using namespace auvplan::glue;
+
+void bind_kinematics(py::module_& m) {
+    py::class_<PathStates>(m, "PathStates", "Per-sample state along a path (arrays, SI)")
+        .def_property_readonly("time", [](const PathStates& s) { return to_numpy_vector(s.time); })
+        .def_property_readonly("position", [](const PathStates& s) { return to_numpy(s.position); })
+        .def_property_readonly("yaw", [](const PathStates& s) { return to_numpy_vector(s.yaw); })
+        .def_property_readonly("pitch", [](const PathStates& s) { return to_numpy_vector(s.pitch); })
+        .def_property_readonly("yaw_rate", [](const PathStates& s) { return to_numpy_vector(s.yaw_rate); })
+        .def_property_readonly("ground_velocity", [](const PathStates& s) { return to_numpy(s.ground_velocity); })
+        .def_property_readonly("water_velocity", [](const PathStates& s) { return to_numpy(s.water_velocity); })
+        .def_property_readonly("current", [](const PathStates& s) { return to_numpy(s.current); });
+
+    py::class_<PathEvaluation>(m, "PathEvaluation")
+        .def_readonly("travel_time", &PathEvaluation::travel_time)
+        .def_readonly("length", &PathEvaluation::length)
+        .def_readonly("cost", &PathEvaluation::cost)
+        .def_readonly("feasible", &PathEvaluation::feasible)
+        .def_readonly("states", &PathEvaluation::states)
+        .def_property_readonly("violations",
+                               [](const PathEvaluation& e) {
+                                   const Violations& v = e.violations;
+                                   return std::map<std::string, double>{{"surge", v.surge}, {"sway", v.sway},
+                                                                        {"pitch", v.pitch}, {"yaw_rate", v.yaw_rate},
+                                                                        {"crab", v.crab}, {"current", v.current}};
+                               })
+        .def("__repr__", [](const PathEvaluation& e) {
+            return "PathEvaluation(travel_time=" + std::to_string(e.travel_time) + ", length=" +
+                   std::to_string(e.length) + ", cost=" + std::to_string(e.cost) +
+                   ", feasible=" + (e.feasible ? "True" : "False") + ")";
+        });
+
+    const PathCostOptions d;
+    m.def(
+        "evaluate_path",
+        [](py::object points, const CurrentField& field, const Vehicle& vehicle, const std::string& cost_model,
+           py::object start_time, py::object weight_surge, py::object weight_sway, py::object weight_pitch,
+           py::object weight_yaw_rate, py::object weight_crab, py::object weight_current) {
+            const Eigen::MatrixX3d p = to_matrix(points, "points", 3);
+            PathCostOptions o;
+            o.model = cost_model_from_string(cost_model);
+            o.start_time = to_double(start_time, "start_time");
+            o.weight_surge = to_double(weight_surge, "weight_surge");
+            o.weight_sway = to_double(weight_sway, "weight_sway");
+            o.weight_pitch = to_double(weight_pitch, "weight_pitch");
+            o.weight_yaw_rate = to_double(weight_yaw_rate, "weight_yaw_rate");
+            o.weight_crab = to_double(weight_crab, "weight_crab");
+            o.weight_current = to_double(weight_current, "weight_current");
+            py::gil_scoped_release release;
+            return evaluate_path(p, field, vehicle, o);
+        },
+        py::arg("points"), py::arg("field"), py::arg("vehicle"), py::kw_only(), py::arg("cost_model") = "physical",
+        py::arg("start_time") = 0.0, py::arg("weight_surge") = d.weight_surge, py::arg("weight_sway") = d.weight_sway,
+        py::arg("weight_pitch") = d.weight_pitch, py::arg("weight_yaw_rate") = d.weight_yaw_rate,
+        py::arg("weight_crab") = d.weight_crab, py::arg("weight_current") = d.weight_current,
+        "Time, length, violations, feasibility, cost C_℘ and per-sample states of a sampled path (m,3)");
+
+    m.def(
+        "straight_leg_time",
+        [](py::object a, py::object b, const CurrentField& field, py::object speed, py::object start_time,
+           py::object samples) {
+            const Eigen::Vector3d pa = to_vector(a, "a", 3), pb = to_vector(b, "b", 3);
+            const double v = to_double(speed, "speed"), t0 = to_double(start_time, "start_time");
+            const int n = static_cast<int>(to_long(samples, "samples"));
+            if (!(v > 0.0)) bad("speed", speed, "must be positive");
+            py::gil_scoped_release release;
+            return straight_leg_time(pa, pb, field, v, t0, n);
+        },
+        py::arg("a"), py::arg("b"), py::arg("field"), py::arg("speed"), py::kw_only(), py::arg("start_time") = 0.0,
+        py::arg("samples") = 32, "Physical-model time of the straight leg a -> b (inf when unreachable)");
+}

@@ -1,0 +1,152 @@
+#include <pybind11/functional.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include "auvplan/solvers.hpp"
+#include "auvplan/test_functions.hpp"
+#include "convert.hpp"
+
+namespace py = pybind11;
+using namespace auvplan;
+using namespace auvplan::glue;
+
+namespace {
+
+/// A Python callable f(x: ndarray) -> float as a Problem; takes the GIL for each call.
+class PythonProblem final : public Problem {
+public:
+    PythonProblem(py::function f, Eigen::VectorXd lower, Eigen::VectorXd upper)
+        : f_(std::move(f)), lower_(std::move(lower)), upper_(std::move(upper)) {}
+    ~PythonProblem() override {
+        py::gil_scoped_acquire gil;
+        f_ = py::function();
+    }
+    int dimension() const override { return static_cast<int>(lower_.size()); }
+    Eigen::VectorXd lower_bounds() const override { return lower_; }
+    Eigen::VectorXd upper_bounds() const override { return upper_; }
+    Evaluation evaluate(const Eigen::VectorXd& x) const override {
+        py::gil_scoped_acquire gil;
+        py::object value = f_(to_numpy_vector(x));
+        if (py::isinstance<py::tuple>(value) && py::len(value) == 2) {
+            auto t = value.cast<py::tuple>();
+            return {to_double(t[0], "objective(x)[0]"), to_double(t[1], "objective(x)[1]")};
+        }
+        return to_double(value, "objective(x)");
+    }
+
+private:
+    py::function f_;
+    Eigen::VectorXd lower_, upper_;
+};
+
+/// A Python callback(log) -> bool | None (None continues) as an IterationCallback.
+IterationCallback callback_from(py::object cb) {
+    if (cb.is_none()) return nullptr;
+    if (!PyCallable_Check(cb.ptr())) bad("callback", cb, "must be callable or None");
+    auto f = std::make_shared<py::function>(py::reinterpret_borrow<py::function>(cb));
+    return [f](const IterationLog& log) {
+        py::gil_scoped_acquire gil;
+        py::object r = (*f)(log);
+        return r.is_none() || r.cast<bool>();
+    };
+}
+
+py::array_t<double> doubles(const std::vector<double>& v) {
+    return to_numpy_vector(Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size())));
+}
+
+template <typename T>
+py::array_t<T> integers(const std::vector<T>& v) {
+    py::array_t<T> a(static_cast<py::ssize_t>(v.size()));
+    std::copy(v.begin(), v.end(), a.mutable_data());
+    return a;
+}
+
+}  // namespace
+
+void bind_optimizer(py::module_& m) {
+    py::class_<IterationLog>(m, "IterationLog", "Per-iteration log: arrays of equal length")
+        .def_property_readonly("iteration", [](const IterationLog& l) { return integers(l.iteration); })
+        .def_property_readonly("evaluations", [](const IterationLog& l) { return integers(l.evaluations); })
+        .def_property_readonly("best", [](const IterationLog& l) { return doubles(l.best); })
+        .def_property_readonly("best_violation", [](const IterationLog& l) { return doubles(l.best_violation); })
+        .def_property_readonly("mean", [](const IterationLog& l) { return doubles(l.mean); })
+        .def_property_readonly("q25", [](const IterationLog& l) { return doubles(l.q25); })
+        .def_property_readonly("median", [](const IterationLog& l) { return doubles(l.median); })
+        .def_property_readonly("q75", [](const IterationLog& l) { return doubles(l.q75); })
+        .def_property_readonly("worst", [](const IterationLog& l) { return doubles(l.worst); })
+        .def("__len__", &IterationLog::size)
+        .def("__eq__", &IterationLog::operator==);
+
+    py::class_<Result>(m, "OptimizeResult")
+        .def_property_readonly("x", [](const Result& r) { return to_numpy_vector(r.x); })
+        .def_readonly("cost", &Result::cost)
+        .def_readonly("violation", &Result::violation)
+        .def_property_readonly("status", [](const Result& r) { return to_string(r.status); })
+        .def_readonly("evaluations", &Result::evaluations)
+        .def_readonly("iterations", &Result::iterations)
+        .def_readonly("seed", &Result::seed)
+        .def_readonly("wall_time", &Result::wall_time)
+        .def_readonly("solver", &Result::solver)
+        .def_readonly("log", &Result::log)
+        .def("__repr__", [](const Result& r) {
+            return "OptimizeResult(solver='" + r.solver + "', cost=" + std::to_string(r.cost) + ", status='" +
+                   to_string(r.status) + "', evaluations=" + std::to_string(r.evaluations) + ")";
+        });
+
+    m.def("solver_names", &solver_names, "Every accepted solver name");
+    m.def("nlopt_algorithms", &nlopt_algorithms);
+    m.def("test_function_names", &test_function_names);
+
+    m.def(
+        "_minimize",
+        [](py::object objective, py::object bounds, const std::string& solver, py::dict foa, py::dict nlopt) {
+            const Eigen::MatrixXd b = to_matrix(bounds, "bounds", 2);
+            if (b.rows() < 1) bad("bounds", bounds, "needs at least one row (lower, upper)");
+            SolverSettings s;
+            // Options arrive checked and typed from auvplan.optimize; set them by name here.
+            for (auto item : foa) {
+                const auto key = item.first.cast<std::string>();
+                py::handle v = item.second;
+                if (key == "seed") s.foa.seed = v.cast<std::uint64_t>();
+                else if (key == "population") s.foa.population = v.cast<int>();
+                else if (key == "iterations") s.foa.iterations = v.cast<int>();
+                else if (key == "beta0") s.foa.beta0 = v.cast<double>();
+                else if (key == "gamma") s.foa.gamma = v.cast<double>();
+                else if (key == "alpha0") s.foa.alpha0 = v.cast<double>();
+                else if (key == "kappa") s.foa.kappa = v.cast<double>();
+                else if (key == "time_limit") s.foa.time_limit = v.cast<double>();
+                else if (key == "max_evaluations") s.foa.max_evaluations = v.cast<long>();
+                else if (key == "initial_population") s.foa.initial_population = to_matrix(v, "initial_population", -1);
+                else if (key == "callback") s.foa.callback = callback_from(py::reinterpret_borrow<py::object>(v));
+                else throw std::invalid_argument("option '" + key + "' is not a foa option");
+            }
+            for (auto item : nlopt) {
+                const auto key = item.first.cast<std::string>();
+                py::handle v = item.second;
+                if (key == "seed") s.nlopt.seed = v.cast<std::uint64_t>();
+                else if (key == "max_evaluations") s.nlopt.max_evaluations = v.cast<long>();
+                else if (key == "time_limit") s.nlopt.time_limit = v.cast<double>();
+                else if (key == "xtol_rel") s.nlopt.xtol_rel = v.cast<double>();
+                else if (key == "ftol_rel") s.nlopt.ftol_rel = v.cast<double>();
+                else if (key == "population") s.nlopt.population = v.cast<int>();
+                else if (key == "log_interval") s.nlopt.log_interval = v.cast<int>();
+                else if (key == "initial_point") s.nlopt.initial_point = to_vector(v, "initial_point");
+                else if (key == "callback") s.nlopt.callback = callback_from(py::reinterpret_borrow<py::object>(v));
+                else throw std::invalid_argument("option '" + key + "' is not an nlopt option");
+            }
+            const Eigen::VectorXd lower = b.col(0), upper = b.col(1);
+            std::unique_ptr<Problem> problem;
+            if (py::isinstance<py::str>(objective))
+                problem = std::make_unique<TestFunction>(objective.cast<std::string>(), lower, upper);
+            else if (PyCallable_Check(objective.ptr())) {
+                problem = std::make_unique<PythonProblem>(py::reinterpret_borrow<py::function>(objective), lower, upper);
+                validate_problem(*problem);
+            } else
+                bad("objective", objective, "must be a built-in name ('sphere', 'rastrigin', 'rosenbrock', 'ackley') or a callable");
+            auto optimizer = make_optimizer(solver, s);
+            py::gil_scoped_release release;
+            return optimizer->solve(*problem);
+        },
+        py::arg("objective"), py::arg("bounds"), py::arg("solver"), py::arg("foa"), py::arg("nlopt"));
+}
