@@ -1,0 +1,181 @@
+"""Type stubs of the private extension module auvplan._core (re-exported by auvplan)."""
+
+from typing import Callable, Optional, Sequence, Union
+
+import numpy as np
+import numpy.typing as npt
+
+from . import units as units
+
+__version__: str
+ArrayLike = npt.ArrayLike
+FloatArray = npt.NDArray[np.float64]
+
+class AuvplanError(RuntimeError): ...
+class DomainError(AuvplanError): ...
+class SolverError(AuvplanError): ...
+
+class Vehicle:
+    speed: float
+    surge_max: float
+    sway_max: float
+    pitch_max: float
+    yaw_rate_max: float
+    crab_angle_max: float
+    def __init__(
+        self,
+        speed: float = ...,
+        surge_max: float = ...,
+        sway_max: float = ...,
+        pitch_max: float = ...,
+        yaw_rate_max: float = ...,
+        crab_angle_max: float = ...,
+    ) -> None: ...
+    @staticmethod
+    def paper() -> Vehicle: ...
+    @staticmethod
+    def unconstrained(speed: float) -> Vehicle: ...
+
+class CurrentField:
+    @property
+    def is_steady(self) -> bool: ...
+    def velocity(self, points: ArrayLike, t: Union[float, ArrayLike] = 0.0) -> FloatArray: ...
+
+class UniformCurrentField(CurrentField):
+    u: float
+    v: float
+    def __init__(self, u: float, v: float) -> None: ...
+
+class LambVortexField(CurrentField):
+    centers: FloatArray
+    radii: FloatArray
+    circulations: FloatArray
+    def __init__(self, centers: ArrayLike, radii: ArrayLike, circulations: ArrayLike) -> None: ...
+    @staticmethod
+    def random(
+        n_vortices: int = 11,
+        extent: Sequence[float] = (10000.0, 10000.0),
+        seed: int = 0,
+        *,
+        radius_range: Sequence[float] = (500.0, 1500.0),
+        peak_speed_ratio: float = 0.5,
+        vehicle_speed: float = ...,
+    ) -> LambVortexField: ...
+    @staticmethod
+    def single_vortex_peak_speed(radius: float, circulation: float) -> float: ...
+    @staticmethod
+    def peak_radius_ratio() -> float: ...
+
+class GridCurrentField(CurrentField):
+    x: FloatArray
+    y: FloatArray
+    t: FloatArray
+    out_of_domain: str
+    def __init__(
+        self,
+        x: ArrayLike,
+        y: ArrayLike,
+        u: ArrayLike,
+        v: ArrayLike,
+        t: Optional[ArrayLike] = None,
+        *,
+        out_of_domain: str = "clamp",
+    ) -> None: ...
+
+EdgeTimes = Union[ArrayLike, Callable[[int, int], float]]
+
+class OperatingGraph:
+    n_nodes: int
+    n_edges: int
+    positions: FloatArray
+    edges: npt.NDArray[np.int32]
+    scores: FloatArray
+    def __init__(self, positions: ArrayLike, edges: ArrayLike, scores: Optional[ArrayLike] = None) -> None: ...
+    @staticmethod
+    def random(
+        n_nodes: int = 40, extent: Sequence[float] = (10000.0, 10000.0, 100.0), seed: int = 0, *, k_nearest: int = 4
+    ) -> OperatingGraph: ...
+    def neighbors(self, node: int) -> list[int]: ...
+    def edge_index(self, a: int, b: int) -> int: ...
+    def has_edge(self, a: int, b: int) -> bool: ...
+    def edge_lengths(self) -> FloatArray: ...
+    def distance(self, a: int, b: int) -> float: ...
+    def is_connected(self) -> bool: ...
+    def shortest_times(self, source: int, edge_times: EdgeTimes) -> FloatArray: ...
+    def shortest_path(self, source: int, target: int, edge_times: EdgeTimes) -> list[int]: ...
+
+class BSpline:
+    degree: int
+    control_points: FloatArray
+    knots: list[float]
+    def __init__(self, control_points: ArrayLike, degree: int = 3) -> None: ...
+    def evaluate(self, u: Union[float, ArrayLike]) -> FloatArray: ...
+    def derivative(self, u: Union[float, ArrayLike], order: int = 1) -> FloatArray: ...
+    def sample(self, m: int) -> FloatArray: ...
+    def sample_arc_length(self, m: int) -> FloatArray: ...
+    def length(self, u: float = 1.0) -> float: ...
+
+class PathStates:
+    time: FloatArray
+    position: FloatArray
+    yaw: FloatArray
+    pitch: FloatArray
+    yaw_rate: FloatArray
+    ground_velocity: FloatArray
+    water_velocity: FloatArray
+    current: FloatArray
+
+class PathEvaluation:
+    travel_time: float
+    length: float
+    cost: float
+    feasible: bool
+    states: PathStates
+    violations: dict[str, float]
+
+def evaluate_path(
+    points: ArrayLike,
+    field: CurrentField,
+    vehicle: Vehicle,
+    *,
+    cost_model: str = "physical",
+    start_time: float = 0.0,
+    weight_surge: float = 1000.0,
+    weight_sway: float = 1000.0,
+    weight_pitch: float = 1000.0,
+    weight_yaw_rate: float = 1000.0,
+    weight_crab: float = 1000.0,
+    weight_current: float = 1000.0,
+) -> PathEvaluation: ...
+def straight_leg_time(
+    a: ArrayLike, b: ArrayLike, field: CurrentField, speed: float, *, start_time: float = 0.0, samples: int = 32
+) -> float: ...
+
+class IterationLog:
+    iteration: npt.NDArray[np.int32]
+    evaluations: npt.NDArray[np.int64]
+    best: FloatArray
+    best_violation: FloatArray
+    mean: FloatArray
+    q25: FloatArray
+    median: FloatArray
+    q75: FloatArray
+    worst: FloatArray
+    def __len__(self) -> int: ...
+
+class OptimizeResult:
+    x: FloatArray
+    cost: float
+    violation: float
+    status: str
+    evaluations: int
+    iterations: int
+    seed: int
+    wall_time: float
+    solver: str
+    log: IterationLog
+
+def solver_names() -> list[str]: ...
+def nlopt_algorithms() -> list[str]: ...
+def test_function_names() -> list[str]: ...
+def _minimize(objective: object, bounds: ArrayLike, solver: str, foa: dict, nlopt: dict) -> OptimizeResult: ...

@@ -1,0 +1,59 @@
+import subprocess
+import sys
+from importlib import resources
+
+import auvplan as ap
+
+
+def run(*args):
+    return subprocess.run([sys.executable, "-m", "auvplan", *args], capture_output=True, text=True, check=False)
+
+
+def test_version_and_help():
+    r = run("--version")
+    assert r.returncode == 0 and r.stdout.strip() == f"auvplan {ap.__version__}"
+    r = run("--help")
+    assert r.returncode == 0 and "usage: auvplan" in r.stdout
+    r = run("solvers")
+    assert r.returncode == 0 and r.stdout.splitlines()[0] == "foa"
+    assert run("frobnicate").returncode == 2
+
+
+def test_typing_files_ship():
+    files = resources.files("auvplan")
+    assert (files / "py.typed").is_file()
+    assert (files / "_core.pyi").is_file()
+
+
+def test_all_is_complete():
+    for name in ap.__all__:
+        assert hasattr(ap, name), name
+
+
+def test_bad_inputs_never_crash_the_interpreter():
+    # A battery of bad calls in a fresh interpreter: each must raise a Python exception.
+    code = r'''
+import numpy as np, auvplan as ap
+bad = [
+    lambda: ap.evaluate_path(np.zeros((0, 3)), ap.UniformCurrentField(0, 0), ap.Vehicle()),
+    lambda: ap.evaluate_path(np.ones((5, 3)) * np.arange(5)[:, None], None, ap.Vehicle()),
+    lambda: ap.GridCurrentField([], [], [], []),
+    lambda: ap.GridCurrentField([0, 1], [0, 1], np.zeros((0, 0)), np.zeros((0, 0))),
+    lambda: ap.OperatingGraph(np.zeros((0, 3)), []),
+    lambda: ap.OperatingGraph(np.zeros((2, 3)), [[0, 2**40]]),
+    lambda: ap.BSpline(np.zeros((0, 3))),
+    lambda: ap.minimize("sphere", np.zeros((0, 2))),
+    lambda: ap.minimize("sphere", [[0, 1]], iterations=-1),
+    lambda: ap.LambVortexField(np.zeros((0, 2)), [], []).velocity(np.zeros((0, 2))),
+    lambda: ap.LambVortexField.random(2**40),
+]
+for f in bad:
+    try:
+        f()
+    except (ValueError, TypeError, ap.AuvplanError):
+        pass
+print("survived")
+'''
+    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=False)
+    assert r.returncode == 0, r.stderr
+    assert r.stdout.strip() == "survived"
