@@ -98,43 +98,52 @@ void bind_optimizer(py::module_& m) {
     m.def("nlopt_algorithms", &nlopt_algorithms);
     m.def("test_function_names", &test_function_names);
 
+    // Options as plain objects with typed fields; auvplan.minimize sets them by name, so the names
+    // live here and in the C++ structs only.
+    py::class_<FireflyOptions>(m, "FireflyOptions")
+        .def(py::init<>())
+        .def_readwrite("seed", &FireflyOptions::seed)
+        .def_readwrite("population", &FireflyOptions::population)
+        .def_readwrite("iterations", &FireflyOptions::iterations)
+        .def_readwrite("beta0", &FireflyOptions::beta0)
+        .def_readwrite("gamma", &FireflyOptions::gamma)
+        .def_readwrite("alpha0", &FireflyOptions::alpha0)
+        .def_readwrite("kappa", &FireflyOptions::kappa)
+        .def_readwrite("time_limit", &FireflyOptions::time_limit)
+        .def_readwrite("max_evaluations", &FireflyOptions::max_evaluations)
+        .def_property(
+            "initial_population", [](const FireflyOptions& o) { return to_numpy(o.initial_population); },
+            [](FireflyOptions& o, py::object v) { o.initial_population = to_matrix(v, "initial_population", -1); })
+        .def_property(
+            "callback", [](const FireflyOptions&) { return py::none(); },
+            [](FireflyOptions& o, py::object v) { o.callback = callback_from(v); });
+
+    py::class_<NloptOptions>(m, "NloptOptions")
+        .def(py::init<>())
+        .def_readwrite("seed", &NloptOptions::seed)
+        .def_readwrite("max_evaluations", &NloptOptions::max_evaluations)
+        .def_readwrite("time_limit", &NloptOptions::time_limit)
+        .def_readwrite("xtol_rel", &NloptOptions::xtol_rel)
+        .def_readwrite("ftol_rel", &NloptOptions::ftol_rel)
+        .def_readwrite("population", &NloptOptions::population)
+        .def_readwrite("log_interval", &NloptOptions::log_interval)
+        .def_property(
+            "initial_point", [](const NloptOptions& o) { return to_numpy_vector(o.initial_point); },
+            [](NloptOptions& o, py::object v) { o.initial_point = to_vector(v, "initial_point"); })
+        .def_property(
+            "callback", [](const NloptOptions&) { return py::none(); },
+            [](NloptOptions& o, py::object v) { o.callback = callback_from(v); });
+
+    py::class_<SolverSettings>(m, "SolverSettings")
+        .def(py::init<>())
+        .def_readwrite("foa", &SolverSettings::foa)
+        .def_readwrite("nlopt", &SolverSettings::nlopt);
+
     m.def(
         "_minimize",
-        [](py::object objective, py::object bounds, const std::string& solver, py::dict foa, py::dict nlopt) {
+        [](py::object objective, py::object bounds, const std::string& solver, const SolverSettings& settings) {
             const Eigen::MatrixXd b = to_matrix(bounds, "bounds", 2);
             if (b.rows() < 1) bad("bounds", bounds, "needs at least one row (lower, upper)");
-            SolverSettings s;
-            // Options arrive checked and typed from auvplan.optimize; set them by name here.
-            for (auto item : foa) {
-                const auto key = item.first.cast<std::string>();
-                py::handle v = item.second;
-                if (key == "seed") s.foa.seed = v.cast<std::uint64_t>();
-                else if (key == "population") s.foa.population = v.cast<int>();
-                else if (key == "iterations") s.foa.iterations = v.cast<int>();
-                else if (key == "beta0") s.foa.beta0 = v.cast<double>();
-                else if (key == "gamma") s.foa.gamma = v.cast<double>();
-                else if (key == "alpha0") s.foa.alpha0 = v.cast<double>();
-                else if (key == "kappa") s.foa.kappa = v.cast<double>();
-                else if (key == "time_limit") s.foa.time_limit = v.cast<double>();
-                else if (key == "max_evaluations") s.foa.max_evaluations = v.cast<long>();
-                else if (key == "initial_population") s.foa.initial_population = to_matrix(v, "initial_population", -1);
-                else if (key == "callback") s.foa.callback = callback_from(py::reinterpret_borrow<py::object>(v));
-                else throw std::invalid_argument("option '" + key + "' is not a foa option");
-            }
-            for (auto item : nlopt) {
-                const auto key = item.first.cast<std::string>();
-                py::handle v = item.second;
-                if (key == "seed") s.nlopt.seed = v.cast<std::uint64_t>();
-                else if (key == "max_evaluations") s.nlopt.max_evaluations = v.cast<long>();
-                else if (key == "time_limit") s.nlopt.time_limit = v.cast<double>();
-                else if (key == "xtol_rel") s.nlopt.xtol_rel = v.cast<double>();
-                else if (key == "ftol_rel") s.nlopt.ftol_rel = v.cast<double>();
-                else if (key == "population") s.nlopt.population = v.cast<int>();
-                else if (key == "log_interval") s.nlopt.log_interval = v.cast<int>();
-                else if (key == "initial_point") s.nlopt.initial_point = to_vector(v, "initial_point");
-                else if (key == "callback") s.nlopt.callback = callback_from(py::reinterpret_borrow<py::object>(v));
-                else throw std::invalid_argument("option '" + key + "' is not an nlopt option");
-            }
             const Eigen::VectorXd lower = b.col(0), upper = b.col(1);
             std::unique_ptr<Problem> problem;
             if (py::isinstance<py::str>(objective))
@@ -143,10 +152,11 @@ void bind_optimizer(py::module_& m) {
                 problem = std::make_unique<PythonProblem>(py::reinterpret_borrow<py::function>(objective), lower, upper);
                 validate_problem(*problem);
             } else
-                bad("objective", objective, "must be a built-in name ('sphere', 'rastrigin', 'rosenbrock', 'ackley') or a callable");
-            auto optimizer = make_optimizer(solver, s);
+                bad("objective", objective,
+                    "must be a built-in name ('sphere', 'rastrigin', 'rosenbrock', 'ackley') or a callable");
+            auto optimizer = make_optimizer(solver, settings);
             py::gil_scoped_release release;
             return optimizer->solve(*problem);
         },
-        py::arg("objective"), py::arg("bounds"), py::arg("solver"), py::arg("foa"), py::arg("nlopt"));
+        py::arg("objective"), py::arg("bounds"), py::arg("solver"), py::arg("settings"));
 }

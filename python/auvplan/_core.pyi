@@ -175,7 +175,38 @@ class OptimizeResult:
     solver: str
     log: IterationLog
 
+class FireflyOptions:
+    seed: int
+    population: int
+    iterations: int
+    beta0: float
+    gamma: float
+    alpha0: float
+    kappa: float
+    time_limit: float
+    max_evaluations: int
+    initial_population: FloatArray
+    callback: Optional[Callable[[IterationLog], Optional[bool]]]
+    def __init__(self) -> None: ...
+
+class NloptOptions:
+    seed: int
+    max_evaluations: int
+    time_limit: float
+    xtol_rel: float
+    ftol_rel: float
+    population: int
+    log_interval: int
+    initial_point: FloatArray
+    callback: Optional[Callable[[IterationLog], Optional[bool]]]
+    def __init__(self) -> None: ...
+
+class SolverSettings:
+    foa: FireflyOptions
+    nlopt: NloptOptions
+    def __init__(self) -> None: ...
+
 def solver_names() -> list[str]: ...
 def nlopt_algorithms() -> list[str]: ...
 def test_function_names() -> list[str]: ...
-def _minimize(objective: object, bounds: ArrayLike, solver: str, foa: dict, nlopt: dict) -> OptimizeResult: ...
+def _minimize(objective: object, bounds: ArrayLike, solver: str, settings: SolverSettings) -> OptimizeResult: ...

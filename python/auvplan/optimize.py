@@ -8,30 +8,12 @@ from typing import Any, Callable, Union
 
 from . import _core
 
-# Option name -> kind, per solver family. Kinds: "int", "count" (int >= 0), "float", "array",
-# "callable".
-_FOA_OPTIONS = {
-    "population": "int",
-    "iterations": "int",
-    "beta0": "float",
-    "gamma": "float",
-    "alpha0": "float",
-    "kappa": "float",
-    "time_limit": "float",
-    "max_evaluations": "int",
-    "initial_population": "array",
-    "callback": "callable",
-}
-_NLOPT_OPTIONS = {
-    "max_evaluations": "int",
-    "time_limit": "float",
-    "xtol_rel": "float",
-    "ftol_rel": "float",
-    "population": "int",
-    "log_interval": "int",
-    "initial_point": "array",
-    "callback": "callable",
-}
+# Options whose values are not plain numbers; every other option takes the type of its default.
+_SPECIAL = {"initial_population": "array", "initial_point": "array", "callback": "callable"}
+
+
+def _option_names(options: Any) -> list:
+    return sorted(n for n in dir(options) if not n.startswith("_") and n != "seed")
 
 
 def _coerce(name: str, value: Any, kind: str) -> Any:
@@ -86,21 +68,25 @@ def minimize(
     seed = _coerce("seed", seed, "int")
     if seed < 0 or seed >= 2**64:
         raise ValueError(f"seed = {seed!r}: must lie in [0, 2**64)")
+    settings = _core.SolverSettings()
     if solver == "foa":
-        table, family = _FOA_OPTIONS, "foa"
+        target = settings.foa
     elif solver.startswith("nlopt:"):
-        table, family = _NLOPT_OPTIONS, "nlopt"
+        target = settings.nlopt
     else:
-        _core._minimize("sphere", [[0.0, 1.0]], solver, {}, {})  # raises, listing the known solvers
+        _core._minimize("sphere", [[0.0, 1.0]], solver, settings)  # raises, listing the known solvers
         raise AssertionError("unreachable")
-    checked = {}
+    valid = _option_names(target)
     for name, value in options.items():
-        if name not in table:
-            raise ValueError(
-                f"{name} = {value!r}: not an option of solver {solver!r}; valid: {', '.join(sorted(table))}"
-            )
-        checked[name] = _coerce(name, value, table[name])
-    checked["seed"] = seed
-    foa = checked if family == "foa" else {}
-    nlopt = checked if family == "nlopt" else {}
-    return _core._minimize(objective, bounds, solver, foa, nlopt)
+        if name not in valid:
+            raise ValueError(f"{name} = {value!r}: not an option of solver {solver!r}; valid: {', '.join(valid)}")
+        kind = _SPECIAL.get(name) or ("int" if isinstance(getattr(target, name), int) else "float")
+        value = _coerce(name, value, kind)
+        if kind == "int" and value < 0:
+            raise ValueError(f"{name} = {value!r}: must be non-negative")
+        try:
+            setattr(target, name, value)
+        except TypeError:
+            raise ValueError(f"{name} = {value!r}: out of range") from None
+    target.seed = seed
+    return _core._minimize(objective, bounds, solver, settings)

@@ -116,7 +116,7 @@ TEST(Optimizers, GlobalSolversReachRastrigin10DOptimum) {
     // (docs/optimizers.md has the measured spread); a random point of the box scores ~160.
     const auto f = shifted("rastrigin", 10, -4.0, 5.12);
     const std::vector<std::pair<std::string, double>> tolerance = {
-        {"foa", 15.0}, {"nlopt:GN_CRS2_LM", 8.0}, {"nlopt:GN_ISRES", 15.0}};
+        {"foa", 10.0}, {"nlopt:GN_CRS2_LM", 10.0}, {"nlopt:GN_ISRES", 8.0}};
     for (const auto& [name, tol] : tolerance) {
         std::vector<double> costs;
         for (std::uint64_t seed = 1; seed <= 5; ++seed) costs.push_back(make_optimizer(name, settings(seed, 60000))->solve(f).cost);

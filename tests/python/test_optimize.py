@@ -29,9 +29,9 @@ def test_sphere_optimum(solver):
 
 
 def test_rastrigin_10d_within_stated_tolerance():
-    # Stated in docs/optimizers.md: FOA (40 x 1500) median cost on 10-D rastrigin < 15.
+    # Stated in docs/optimizers.md: FOA (40 x 1500) median cost on 10-D rastrigin < 10.
     costs = [ap.minimize("rastrigin", box(10, -4, 5.12), seed=s, iterations=1499).cost for s in range(1, 6)]
-    assert np.median(costs) < 15.0
+    assert np.median(costs) < 10.0
 
 
 def test_python_callable_objective_and_violation():

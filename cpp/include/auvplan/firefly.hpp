@@ -14,10 +14,10 @@ namespace auvplan {
 struct FireflyOptions {
     int population = 40;
     int iterations = 500;
-    double beta0 = 1.0;   ///< attractiveness at r = 0
-    double gamma = 10.0;  ///< light absorption: β = β0 exp(-γ r²), r in [0, 1] (see above)
-    double alpha0 = 0.2;  ///< initial random step, as a fraction of each bound's width
-    double kappa = 0.99;  ///< damping: α_t = α0 κ^t
+    double beta0 = 0.2;    ///< attractiveness at r = 0
+    double gamma = 20.0;   ///< light absorption: β = β0 exp(-γ r²), r in [0, 1] (see above)
+    double alpha0 = 0.05;  ///< initial random step, as a fraction of each bound's width
+    double kappa = 0.985;  ///< damping: α_t = α0 κ^t
     std::uint64_t seed = 0;
     double time_limit = std::numeric_limits<double>::infinity();  ///< seconds
     long max_evaluations = 0;  ///< 0: no evaluation limit (population x (iterations + 1) are used)
