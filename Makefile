@@ -1,5 +1,6 @@
 # make test: the whole set-up on a fresh Debian 12 machine, then every test.
-#   1. Debian packages (compiler, Eigen, NLopt, GoogleTest) when missing
+#   1. Debian packages (compiler, Eigen, NLopt, GoogleTest; venv and Python headers for a system
+#      Python) when missing
 #   2. a virtual environment in .venv with the Python build and test tools
 #   3. C++ build + ctest (unit tests, the example, the find_package consumer)
 #   4. pip install . (the wheel) + pytest
@@ -18,6 +19,9 @@ test: cpp-test python-test
 
 deps:
 	@missing=$$(for p in $(DEB_PACKAGES); do dpkg -s $$p >/dev/null 2>&1 || echo $$p; done); \
+	$(PYTHON) -c 'import venv, ensurepip' 2>/dev/null || missing="$$missing python3-venv"; \
+	$(PYTHON) -c 'import sysconfig, os, sys; sys.exit(not os.path.isfile(os.path.join(sysconfig.get_paths()["include"], "Python.h")))' \
+	  || missing="$$missing python3-dev"; \
 	if [ -n "$$missing" ]; then \
 	  echo "installing Debian packages: $$missing"; \
 	  $(SUDO) apt-get update -qq && DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get install -y -qq $$missing; \

@@ -19,6 +19,10 @@ void FireflyOptions::validate() const {
     if (!(kappa > 0.0 && kappa <= 1.0)) detail::fail_argument("kappa", kappa, "must lie in (0, 1]");
     if (!(time_limit > 0.0)) detail::fail_argument("time_limit", time_limit, "must be positive (inf for none)");
     if (max_evaluations < 0) detail::fail_argument("max_evaluations", max_evaluations, "must be non-negative");
+    if (max_evaluations > 0 && max_evaluations < population)
+        detail::fail_argument("max_evaluations", max_evaluations,
+                              "must be 0 (no limit) or at least population = " + std::to_string(population) +
+                                  " (the first generation)");
     if (initial_population.rows() > population)
         detail::fail_argument("initial_population.shape[0]", initial_population.rows(),
                               "must not exceed population = " + std::to_string(population));

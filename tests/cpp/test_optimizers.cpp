@@ -158,6 +158,22 @@ TEST(Optimizers, FireflyOptionsAndStops) {
     EXPECT_THROW(make_optimizer("foa", s)->solve(f), std::invalid_argument);
     s.foa.population = 1;
     EXPECT_THROW(make_optimizer("foa", s), std::invalid_argument);
+    s.foa.population = 40;
+    s.foa.max_evaluations = 10;  // less than the first generation
+    EXPECT_THROW(make_optimizer("foa", s), std::invalid_argument);
+}
+
+TEST(Optimizers, TimeLimitIsAStatus) {
+    // A limit far below one generation's time stops every solver right after it starts.
+    const auto f = TestFunction::standard("rosenbrock", 6);
+    SolverSettings s = settings(1);
+    s.foa.time_limit = s.nlopt.time_limit = 1e-12;
+    for (const std::string name : {"foa", "nlopt:GN_CRS2_LM", "nlopt:LN_SBPLX"}) {
+        const auto r = make_optimizer(name, s)->solve(f);
+        EXPECT_EQ(r.status, Status::TimeLimit) << name;
+        EXPECT_GE(r.evaluations, 1) << name;
+        EXPECT_TRUE(std::isfinite(r.cost)) << name;
+    }
 }
 
 TEST(Optimizers, ObjectiveExceptionsPropagate) {

@@ -101,6 +101,7 @@ def test_exceptions_in_python_objective_and_callback_propagate():
 def test_statuses():
     assert ap.minimize("sphere", box(2, -1, 1), max_evaluations=100).status == "max_evaluations"
     assert ap.minimize("sphere", box(2, -1, 1), iterations=3).status == "max_iterations"
+    assert ap.minimize("sphere", box(2, -1, 1), time_limit=1e-12).status == "time_limit"
     assert ap.minimize("sphere", box(2, -1, 1), solver="nlopt:LN_BOBYQA", xtol_rel=1e-8).status == "converged"
 
 
@@ -110,6 +111,7 @@ def test_statuses():
      ({"seed": -1}, "seed"), ({"seed": 1.5}, "seed"), ({"seed": "a"}, "seed"),
      ({"population": 1}, "population"), ({"population": 2.5}, "population"), ({"kappa": 1.5}, "kappa"),
      ({"gamma": "x"}, "gamma"), ({"alpha0": float("nan")}, "alpha0"), ({"max_evaluations": -5}, "max_evaluations"),
+     ({"max_evaluations": 10}, "max_evaluations"), ({"iterations": 2**70}, "iterations"),
      ({"time_limit": 0}, "time_limit"), ({"popsize": 3}, "popsize"), ({"callback": 3}, "callback"),
      ({"initial_population": np.zeros((1, 3))}, "initial_population"),
      ({"objective": "griewank"}, "objective"), ({"objective": 42}, "objective"),
