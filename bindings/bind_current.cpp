@@ -117,11 +117,21 @@ void bind_current(py::module_& m) {
 
     py::class_<GridCurrentField, CurrentField, std::shared_ptr<GridCurrentField>>(
         m, "GridCurrentField",
-        "A current map on increasing axes x (nx,), y (ny,): u, v (ny, nx), or with t (nt,) u, v (nt, ny, nx); "
+        "A current map on increasing axes x (nx,), y (ny,): GridCurrentField(x, y, u, v) with u, v (ny, nx), or "
+        "GridCurrentField(x, y, t, u, v) (or t=...) with t (nt,) and u, v (nt, ny, nx); "
         "bilinear in space, linear in time; out_of_domain 'clamp' (default), 'zero' or 'error'")
         .def(py::init([](py::object x, py::object y, py::object u, py::object v, py::object t,
                          const std::string& out_of_domain) {
                  const OutOfDomain policy = policy_from(out_of_domain);
+                 // Both documented orders: (x, y, u, v, t) and (x, y, t, u, v). A snapshot array is
+                 // never 1-D, so a 1-D third argument with a 3-D fifth one is the time axis.
+                 auto np = py::module_::import("numpy");
+                 if (!t.is_none() && np.attr("ndim")(u).cast<int>() == 1 && np.attr("ndim")(t).cast<int>() == 3) {
+                     py::object time = u;
+                     u = v;
+                     v = t;
+                     t = time;
+                 }
                  const bool timed = !t.is_none();
                  const Eigen::VectorXd tv = timed ? to_vector(t, "t") : Eigen::VectorXd::Zero(1);
                  return std::make_shared<GridCurrentField>(to_vector(x, "x"), to_vector(y, "y"), tv,

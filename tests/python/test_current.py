@@ -102,6 +102,9 @@ def test_time_varying_grid_is_linear_in_time():
     assert not g.is_steady
     np.testing.assert_allclose(g.velocity([[0.5, 0.5]], t=25.0), [[1.5, -0.25]])
     np.testing.assert_allclose(g.velocity([[0.5, 0.5], [0.5, 0.5]], t=[0.0, 100.0]), [[1.0, 0.0], [3.0, -1.0]])
+    # The DESIGN order (x, y, t, u, v) and the keyword form give the same field.
+    for same in (ap.GridCurrentField(x, y, t, u, v), ap.GridCurrentField(x, y, u, v, t=t)):
+        np.testing.assert_allclose(same.velocity([[0.5, 0.5]], t=25.0), [[1.5, -0.25]])
 
 
 @pytest.mark.parametrize(
