@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <random>
 #include <string>
 
 #include "auvplan/detail/check.hpp"
@@ -176,8 +175,7 @@ void check_snapshot(const std::string& name, const Eigen::MatrixXd& m, Eigen::In
 /// Locates q on axis: index i of the cell [a_i, a_i+1] and the fraction in it. Returns false
 /// when q lies outside (then i/frac describe the clamped position).
 bool locate(const Eigen::VectorXd& axis, double q, Eigen::Index& i, double& frac) {
-    const Eigen::Index n = axis.size();
-    if (n == 1) { i = 0; frac = 0.0; return q == axis(0); }
+    const Eigen::Index n = axis.size();  // >= 2: a one-entry time axis is steady and never located
     bool inside = true;
     if (!(q >= axis(0))) { q = axis(0); inside = false; }            // also catches NaN
     else if (q > axis(n - 1)) { q = axis(n - 1); inside = false; }
