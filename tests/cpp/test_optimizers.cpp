@@ -45,10 +45,13 @@ TestFunction shifted(const std::string& name, int d, double lo, double hi) {
     return TestFunction(name, Eigen::VectorXd::Constant(d, lo), Eigen::VectorXd::Constant(d, hi));
 }
 
-const std::vector<std::string> kGlobal = {"foa", "nlopt:GN_CRS2_LM", "nlopt:GN_ISRES", "nlopt:GN_ESCH",
-                                          "nlopt:GN_DIRECT_L"};
-const std::vector<std::string> kLocal = {"nlopt:LN_BOBYQA", "nlopt:LN_COBYLA", "nlopt:LN_NELDERMEAD",
-                                         "nlopt:LN_SBPLX", "nlopt:LN_PRAXIS"};
+/// Every registered local (LN_) NLopt algorithm.
+std::vector<std::string> local_solvers() {
+    std::vector<std::string> names;
+    for (const auto& n : solver_names())
+        if (n.rfind("nlopt:LN_", 0) == 0) names.push_back(n);
+    return names;
+}
 
 }  // namespace
 
@@ -76,7 +79,9 @@ TEST_P(EverySolver, SameSeedSameLogOtherSeedOtherLog) {
     const auto b = make_optimizer(GetParam(), settings(7, 2000))->solve(f);
     EXPECT_TRUE(a.log == b.log);
     EXPECT_EQ(a.x, b.x);
-    if (GetParam() != "nlopt:GN_DIRECT_L") {  // DIRECT is deterministic by design
+    // DIRECT is deterministic by design; its _RAND variants use randomness only to break ties,
+    // which this problem need not produce.
+    if (GetParam().find("DIRECT") == std::string::npos) {
         const auto c = make_optimizer(GetParam(), settings(8, 2000))->solve(f);
         EXPECT_FALSE(a.log == c.log);
     }
@@ -104,9 +109,8 @@ TEST_P(EverySolver, ReachesSphereOptimum) {
     EXPECT_LT(r.x.norm(), std::sqrt(tol)) << GetParam();
 }
 
-INSTANTIATE_TEST_SUITE_P(Global, EverySolver, ::testing::ValuesIn(kGlobal),
-                         [](const auto& info) { return info.param.substr(info.param.find(':') + 1); });
-INSTANTIATE_TEST_SUITE_P(Local, EverySolver, ::testing::ValuesIn(kLocal),
+// Every registered name, so that a solver added to the registry joins the suite.
+INSTANTIATE_TEST_SUITE_P(Registry, EverySolver, ::testing::ValuesIn(solver_names()),
                          [](const auto& info) { return info.param.substr(info.param.find(':') + 1); });
 
 TEST(Optimizers, GlobalSolversReachRastrigin10DOptimum) {
@@ -116,7 +120,7 @@ TEST(Optimizers, GlobalSolversReachRastrigin10DOptimum) {
     // (docs/optimizers.md has the measured spread); a random point of the box scores ~160.
     const auto f = shifted("rastrigin", 10, -4.0, 5.12);
     const std::vector<std::pair<std::string, double>> tolerance = {
-        {"foa", 10.0}, {"nlopt:GN_CRS2_LM", 10.0}, {"nlopt:GN_ISRES", 8.0}};
+        {"foa", 10.0}, {"nlopt:GN_CRS2_LM", 10.0}, {"nlopt:GN_ISRES", 8.0}, {"nlopt:GN_ESCH", 1.0}};
     for (const auto& [name, tol] : tolerance) {
         std::vector<double> costs;
         for (std::uint64_t seed = 1; seed <= 5; ++seed) costs.push_back(make_optimizer(name, settings(seed, 60000))->solve(f).cost);
@@ -128,7 +132,7 @@ TEST(Optimizers, GlobalSolversReachRastrigin10DOptimum) {
 TEST(Optimizers, LocalSolversReachRastriginOptimumFromItsBasin) {
     // Local methods find the global minimum of 10-D rastrigin when started in its basin.
     const auto f = shifted("rastrigin", 10, -0.4, 0.45);
-    for (const auto& name : kLocal) {
+    for (const auto& name : local_solvers()) {
         const auto r = make_optimizer(name, settings(4, 20000))->solve(f);
         EXPECT_LT(r.cost, 1e-6) << name;
     }
