@@ -12,6 +12,7 @@ endif()
 option(AUVPLAN_BUILD_TESTS "Build the C++ tests" ${_auvplan_top})
 option(AUVPLAN_BUILD_EXAMPLES "Build the C++ examples" ${_auvplan_top})
 option(AUVPLAN_BUILD_PYTHON "Build the Python bindings" OFF)
+option(AUVPLAN_BUILD_BENCHMARKS "Build the C++ benchmark programs" ${_auvplan_top})
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -39,6 +40,7 @@ add_library(auvplan
   cpp/src/kinematics.cpp
   cpp/src/nlopt_solver.cpp
   cpp/src/optimizer.cpp
+  cpp/src/reference_planner.cpp
   cpp/src/solvers.cpp
   cpp/src/test_functions.cpp
   cpp/src/vehicle.cpp
@@ -96,6 +98,12 @@ if(AUVPLAN_BUILD_EXAMPLES)
   set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/README.md)
   add_executable(auvplan_readme_example ${CMAKE_CURRENT_BINARY_DIR}/readme_example.cpp)
   target_link_libraries(auvplan_readme_example PRIVATE auvplan::auvplan)
+endif()
+
+if(AUVPLAN_BUILD_BENCHMARKS)
+  add_executable(auvplan_reference_accuracy benchmarks/reference_accuracy.cpp)
+  target_link_libraries(auvplan_reference_accuracy PRIVATE auvplan::auvplan)
+  target_compile_options(auvplan_reference_accuracy PRIVATE -Wall -Wextra -Wpedantic)
 endif()
 
 if(AUVPLAN_BUILD_TESTS)

@@ -8,6 +8,7 @@
 #include "auvplan/kinematics.hpp"
 #include "auvplan/nlopt_solver.hpp"
 #include "auvplan/optimizer.hpp"
+#include "auvplan/reference_planner.hpp"
 #include "auvplan/solvers.hpp"
 #include "auvplan/test_functions.hpp"
 #include "auvplan/units.hpp"
