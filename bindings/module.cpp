@@ -13,6 +13,7 @@ void bind_graph(py::module_& m);
 void bind_bspline(py::module_& m);
 void bind_kinematics(py::module_& m);
 void bind_optimizer(py::module_& m);
+void bind_reference_planner(py::module_& m);
 
 PYBIND11_MODULE(_core, m) {
     m.doc() = "auvplan C++ core (private; use the auvplan package)";
@@ -25,4 +26,5 @@ PYBIND11_MODULE(_core, m) {
     bind_bspline(m);
     bind_kinematics(m);
     bind_optimizer(m);
+    bind_reference_planner(m);
 }

@@ -151,6 +151,27 @@ def straight_leg_time(
     a: ArrayLike, b: ArrayLike, field: CurrentField, speed: float, *, start_time: float = 0.0, samples: int = 32
 ) -> float: ...
 
+class ReferencePath:
+    reachable: bool
+    message: str
+    points: FloatArray
+    travel_time: float
+    lattice_nodes: int
+
+def reference_path(
+    start: ArrayLike,
+    goal: ArrayLike,
+    field: CurrentField,
+    speed: float,
+    *,
+    grid_cells: int = 160,
+    stencil_radius: int = 4,
+    window_margin: float = 0.5,
+    start_time: float = 0.0,
+    samples_per_move: int = 2,
+    relax_sweeps: int = 40,
+) -> ReferencePath: ...
+
 class IterationLog:
     iteration: npt.NDArray[np.int32]
     evaluations: npt.NDArray[np.int64]

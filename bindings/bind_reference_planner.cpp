@@ -1,0 +1,45 @@
+#include <pybind11/pybind11.h>
+
+#include "auvplan/reference_planner.hpp"
+#include "convert.hpp"
+
+namespace py = pybind11;
+using namespace auvplan;
+using namespace auvplan::glue;
+
+void bind_reference_planner(py::module_& m) {
+    py::class_<ReferencePath>(m, "ReferencePath", "A near time-optimal leg from the lattice reference planner")
+        .def_readonly("reachable", &ReferencePath::reachable)
+        .def_readonly("message", &ReferencePath::message)
+        .def_property_readonly("points", [](const ReferencePath& r) { return to_numpy(r.points); })
+        .def_readonly("travel_time", &ReferencePath::travel_time)
+        .def_readonly("lattice_nodes", &ReferencePath::lattice_nodes)
+        .def("__repr__", [](const ReferencePath& r) {
+            return "ReferencePath(reachable=" + std::string(r.reachable ? "True" : "False") +
+                   ", travel_time=" + std::to_string(r.travel_time) + ", points=" + std::to_string(r.points.rows()) + ")";
+        });
+
+    const ReferencePlannerOptions d;
+    m.def(
+        "reference_path",
+        [](py::object start, py::object goal, const CurrentField& field, py::object speed, py::object grid_cells,
+           py::object stencil_radius, py::object window_margin, py::object start_time, py::object samples_per_move,
+           py::object relax_sweeps) {
+            const Eigen::Vector3d a = to_vector(start, "start", 3), b = to_vector(goal, "goal", 3);
+            const double v = to_double(speed, "speed");
+            ReferencePlannerOptions o;
+            o.grid_cells = static_cast<int>(to_long(grid_cells, "grid_cells"));
+            o.stencil_radius = static_cast<int>(to_long(stencil_radius, "stencil_radius"));
+            o.window_margin = to_double(window_margin, "window_margin");
+            o.start_time = to_double(start_time, "start_time");
+            o.samples_per_move = static_cast<int>(to_long(samples_per_move, "samples_per_move"));
+            o.relax_sweeps = static_cast<int>(to_long(relax_sweeps, "relax_sweeps"));
+            py::gil_scoped_release release;
+            return plan_reference_path(a, b, field, v, o);
+        },
+        py::arg("start"), py::arg("goal"), py::arg("field"), py::arg("speed"), py::kw_only(),
+        py::arg("grid_cells") = d.grid_cells, py::arg("stencil_radius") = d.stencil_radius,
+        py::arg("window_margin") = d.window_margin, py::arg("start_time") = d.start_time,
+        py::arg("samples_per_move") = d.samples_per_move, py::arg("relax_sweeps") = d.relax_sweeps,
+        "Near time-optimal leg start -> goal (physical model) by lattice Dijkstra, shortcuts and relaxation");
+}
