@@ -33,10 +33,8 @@ inline double to_double(py::handle obj, const std::string& name) {
 }
 
 inline long to_long(py::handle obj, const std::string& name) {
-    if (!py::isinstance<py::int_>(obj) || py::isinstance<py::bool_>(obj)) {
-        // numpy integers are fine too
-        if (!py::hasattr(obj, "__index__") || py::isinstance<py::bool_>(obj)) bad(name, obj, "must be an integer");
-    }
+    // Python and numpy integers (anything with __index__), but not bools.
+    if (py::isinstance<py::bool_>(obj) || !py::hasattr(obj, "__index__")) bad(name, obj, "must be an integer");
     try {
         return py::reinterpret_borrow<py::object>(obj).attr("__index__")().cast<long>();
     } catch (const py::error_already_set&) {
