@@ -38,12 +38,15 @@ add_library(auvplan
   cpp/src/firefly.cpp
   cpp/src/graph.cpp
   cpp/src/kinematics.cpp
+  cpp/src/local_planner.cpp
   cpp/src/nlopt_solver.cpp
   cpp/src/optimizer.cpp
+  cpp/src/path_problem.cpp
   cpp/src/reference_planner.cpp
   cpp/src/solvers.cpp
   cpp/src/test_functions.cpp
   cpp/src/vehicle.cpp
+  cpp/src/zermelo.cpp
 )
 add_library(auvplan::auvplan ALIAS auvplan)
 target_compile_features(auvplan PUBLIC cxx_std_17)

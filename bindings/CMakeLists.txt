@@ -8,10 +8,12 @@ pybind11_add_module(_core MODULE
   bind_error.cpp
   bind_graph.cpp
   bind_kinematics.cpp
+  bind_local_planner.cpp
   bind_optimizer.cpp
   bind_reference_planner.cpp
   bind_units.cpp
   bind_vehicle.cpp
+  bind_zermelo.cpp
 )
 target_link_libraries(_core PRIVATE auvplan::auvplan)
 target_compile_options(_core PRIVATE -Wall -Wextra -Wpedantic)

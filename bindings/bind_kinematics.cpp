@@ -19,24 +19,37 @@ void bind_kinematics(py::module_& m) {
         .def_property_readonly("water_velocity", [](const PathStates& s) { return to_numpy(s.water_velocity); })
         .def_property_readonly("current", [](const PathStates& s) { return to_numpy(s.current); });
 
-    py::class_<PathEvaluation>(m, "PathEvaluation")
-        .def_readonly("travel_time", &PathEvaluation::travel_time)
-        .def_readonly("length", &PathEvaluation::length)
-        .def_readonly("cost", &PathEvaluation::cost)
-        .def_readonly("feasible", &PathEvaluation::feasible)
+    py::class_<PathCost>(m, "PathCost", "Time, length, cost and violations of a path")
+        .def_readonly("travel_time", &PathCost::travel_time)
+        .def_readonly("length", &PathCost::length)
+        .def_readonly("cost", &PathCost::cost)
+        .def_readonly("feasible", &PathCost::feasible)
+        .def_property_readonly("violations", [](const PathCost& e) { return violations_dict(e.violations); })
+        .def("__repr__", [](const PathCost& e) {
+            return "PathCost(travel_time=" + std::to_string(e.travel_time) + ", length=" + std::to_string(e.length) +
+                   ", cost=" + std::to_string(e.cost) + ", feasible=" + (e.feasible ? "True" : "False") + ")";
+        });
+
+    py::class_<PathEvaluation, PathCost>(m, "PathEvaluation", "A path's PathCost with its per-sample states")
         .def_readonly("states", &PathEvaluation::states)
-        .def_property_readonly("violations",
-                               [](const PathEvaluation& e) {
-                                   const Violations& v = e.violations;
-                                   return std::map<std::string, double>{{"surge", v.surge}, {"sway", v.sway},
-                                                                        {"pitch", v.pitch}, {"yaw_rate", v.yaw_rate},
-                                                                        {"crab", v.crab}, {"current", v.current}};
-                               })
         .def("__repr__", [](const PathEvaluation& e) {
             return "PathEvaluation(travel_time=" + std::to_string(e.travel_time) + ", length=" +
                    std::to_string(e.length) + ", cost=" + std::to_string(e.cost) +
                    ", feasible=" + (e.feasible ? "True" : "False") + ")";
         });
+
+    py::class_<PathCostOptions>(m, "PathCostOptions", "Cost model, penalty weights and start time of a path cost")
+        .def(py::init<>())
+        .def_property(
+            "cost_model", [](const PathCostOptions& o) { return to_string(o.model); },
+            [](PathCostOptions& o, const std::string& name) { o.model = cost_model_from_string(name); })
+        .def_readwrite("start_time", &PathCostOptions::start_time)
+        .def_readwrite("weight_surge", &PathCostOptions::weight_surge)
+        .def_readwrite("weight_sway", &PathCostOptions::weight_sway)
+        .def_readwrite("weight_pitch", &PathCostOptions::weight_pitch)
+        .def_readwrite("weight_yaw_rate", &PathCostOptions::weight_yaw_rate)
+        .def_readwrite("weight_crab", &PathCostOptions::weight_crab)
+        .def_readwrite("weight_current", &PathCostOptions::weight_current);
 
     const PathCostOptions d;
     m.def(

@@ -51,17 +51,6 @@ IterationCallback callback_from(py::object cb) {
     };
 }
 
-py::array_t<double> doubles(const std::vector<double>& v) {
-    return to_numpy_vector(Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size())));
-}
-
-template <typename T>
-py::array_t<T> integers(const std::vector<T>& v) {
-    py::array_t<T> a(static_cast<py::ssize_t>(v.size()));
-    std::copy(v.begin(), v.end(), a.mutable_data());
-    return a;
-}
-
 }  // namespace
 
 void bind_optimizer(py::module_& m) {
@@ -75,6 +64,14 @@ void bind_optimizer(py::module_& m) {
         .def_property_readonly("median", [](const IterationLog& l) { return doubles(l.median); })
         .def_property_readonly("q75", [](const IterationLog& l) { return doubles(l.q75); })
         .def_property_readonly("worst", [](const IterationLog& l) { return doubles(l.worst); })
+        .def_property_readonly("best_x",
+                               [](const IterationLog& l) {
+                                   const Eigen::Index d = l.best_x.empty() ? 0 : l.best_x.front().size();
+                                   Eigen::MatrixXd out(static_cast<Eigen::Index>(l.best_x.size()), d);
+                                   for (std::size_t i = 0; i < l.best_x.size(); ++i)
+                                       out.row(static_cast<Eigen::Index>(i)) = l.best_x[i].transpose();
+                                   return to_numpy(out);
+                               }, "(entries, dimension): the best point so far at each entry")
         .def("__len__", &IterationLog::size)
         .def("__eq__", &IterationLog::operator==);
 

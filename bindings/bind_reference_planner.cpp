@@ -19,6 +19,15 @@ void bind_reference_planner(py::module_& m) {
                    ", travel_time=" + std::to_string(r.travel_time) + ", points=" + std::to_string(r.points.rows()) + ")";
         });
 
+    py::class_<ReferencePlannerOptions>(m, "ReferencePlannerOptions")
+        .def(py::init<>())
+        .def_readwrite("grid_cells", &ReferencePlannerOptions::grid_cells)
+        .def_readwrite("stencil_radius", &ReferencePlannerOptions::stencil_radius)
+        .def_readwrite("window_margin", &ReferencePlannerOptions::window_margin)
+        .def_readwrite("start_time", &ReferencePlannerOptions::start_time)
+        .def_readwrite("samples_per_move", &ReferencePlannerOptions::samples_per_move)
+        .def_readwrite("relax_sweeps", &ReferencePlannerOptions::relax_sweeps);
+
     const ReferencePlannerOptions d;
     m.def(
         "reference_path",

@@ -5,7 +5,11 @@
 #include <pybind11/pybind11.h>
 
 #include <Eigen/Core>
+#include <map>
 #include <string>
+#include <vector>
+
+#include "auvplan/kinematics.hpp"
 
 namespace auvplan::glue {
 
@@ -125,6 +129,23 @@ py::array_t<double> to_numpy_vector(const V& x) {
     py::array_t<double> a(static_cast<py::ssize_t>(x.size()));
     auto v = a.template mutable_unchecked<1>();
     for (Eigen::Index i = 0; i < x.size(); ++i) v(i) = x(i);
+    return a;
+}
+
+/// Each constraint's violation by name.
+inline std::map<std::string, double> violations_dict(const Violations& v) {
+    return {{"surge", v.surge}, {"sway", v.sway}, {"pitch", v.pitch},
+            {"yaw_rate", v.yaw_rate}, {"crab", v.crab}, {"current", v.current}};
+}
+
+inline py::array_t<double> doubles(const std::vector<double>& v) {
+    return to_numpy_vector(Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size())));
+}
+
+template <typename T>
+py::array_t<T> integers(const std::vector<T>& v) {
+    py::array_t<T> a(static_cast<py::ssize_t>(v.size()));
+    std::copy(v.begin(), v.end(), a.mutable_data());
     return a;
 }
 

@@ -14,6 +14,8 @@ void bind_bspline(py::module_& m);
 void bind_kinematics(py::module_& m);
 void bind_optimizer(py::module_& m);
 void bind_reference_planner(py::module_& m);
+void bind_local_planner(py::module_& m);
+void bind_zermelo(py::module_& m);
 
 PYBIND11_MODULE(_core, m) {
     m.doc() = "auvplan C++ core (private; use the auvplan package)";
@@ -27,4 +29,6 @@ PYBIND11_MODULE(_core, m) {
     bind_kinematics(m);
     bind_optimizer(m);
     bind_reference_planner(m);
+    bind_local_planner(m);
+    bind_zermelo(m);
 }

@@ -64,6 +64,32 @@ Eigen::Vector3d BSpline::evaluate(double u) const {
     return d[static_cast<std::size_t>(p)];
 }
 
+Eigen::MatrixXd BSpline::basis_matrix(const Eigen::VectorXd& u) const {
+    const int p = degree_;
+    Eigen::MatrixXd out = Eigen::MatrixXd::Zero(u.size(), control_.rows());
+    std::vector<double> basis(static_cast<std::size_t>(p + 1)), left(basis.size()), right(basis.size());
+    for (Eigen::Index row = 0; row < u.size(); ++row) {
+        check_parameter(u(row));
+        // The p + 1 non-zero basis functions on the span (Piegl & Tiller, algorithm A2.2).
+        const int k = find_span(u(row));
+        basis[0] = 1.0;
+        for (int j = 1; j <= p; ++j) {
+            left[static_cast<std::size_t>(j)] = u(row) - knots_[static_cast<std::size_t>(k + 1 - j)];
+            right[static_cast<std::size_t>(j)] = knots_[static_cast<std::size_t>(k + j)] - u(row);
+            double saved = 0.0;
+            for (int r = 0; r < j; ++r) {
+                const double denom = right[static_cast<std::size_t>(r + 1)] + left[static_cast<std::size_t>(j - r)];
+                const double temp = denom != 0.0 ? basis[static_cast<std::size_t>(r)] / denom : 0.0;
+                basis[static_cast<std::size_t>(r)] = saved + right[static_cast<std::size_t>(r + 1)] * temp;
+                saved = left[static_cast<std::size_t>(j - r)] * temp;
+            }
+            basis[static_cast<std::size_t>(j)] = saved;
+        }
+        for (int j = 0; j <= p; ++j) out(row, k - p + j) = basis[static_cast<std::size_t>(j)];
+    }
+    return out;
+}
+
 BSpline BSpline::derivative_spline() const {
     const auto n = control_.rows();
     const int p = degree_;

@@ -72,7 +72,7 @@ Result FireflyOptimizer::solve(const Problem& problem) const {
         }
     };
     evaluate_all();
-    result.log.record(0, result.evaluations, result.cost, result.violation, cost);
+    result.log.record(0, result.evaluations, result.cost, result.violation, to_x(best_u), cost);
 
     // r_ij is measured in the unit box and divided by sqrt(d), so r lies in [0, 1] whatever the
     // dimension and γ keeps one meaning.
@@ -108,7 +108,7 @@ Result FireflyOptimizer::solve(const Problem& problem) const {
             viol[static_cast<std::size_t>(worst)] = result.violation;
         }
         result.iterations = t;
-        result.log.record(t, result.evaluations, result.cost, result.violation, cost);
+        result.log.record(t, result.evaluations, result.cost, result.violation, to_x(best_u), cost);
         alpha *= o.kappa;
         if (o.callback && !o.callback(result.log)) { result.status = Status::Stopped; break; }
     }

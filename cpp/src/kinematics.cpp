@@ -72,8 +72,11 @@ double ground_speed(const Eigen::Vector3d& d, const Velocity2& c, double speed) 
     return cd + std::sqrt(disc);
 }
 
-PathEvaluation evaluate_path(const Eigen::Ref<const Eigen::MatrixX3d>& points, const CurrentField& field,
-                             const Vehicle& vehicle, const PathCostOptions& options) {
+namespace {
+/// One pass over the path. With `states` the per-sample states are stored as well; without,
+/// the current is read at the samples only when a checked limit needs the heading there.
+PathCost evaluate(const Eigen::Ref<const Eigen::MatrixX3d>& points, const CurrentField& field, const Vehicle& vehicle,
+                  const PathCostOptions& options, PathStates* states) {
     vehicle.validate();
     options.validate();
     const Eigen::Index m = points.rows();
@@ -94,16 +97,8 @@ PathEvaluation evaluate_path(const Eigen::Ref<const Eigen::MatrixX3d>& points, c
         seg_dir.row(k) = (delta / seg_length(k)).transpose();
     }
 
-    PathEvaluation out;
-    PathStates& st = out.states;
-    st.position = points;
-    st.time.resize(m);
-    st.yaw.resize(m);
-    st.pitch.resize(m);
-    st.ground_velocity.resize(m, 3);
-    st.water_velocity.resize(m, 3);
-    st.current.resize(m, 2);
-    Eigen::VectorXd effective_time(m);  // equals st.time while reachable; finite always
+    PathCost out;
+    Eigen::VectorXd time(m), effective_time(m);  // effective_time equals time while reachable; finite always
     out.length = seg_length.sum();
 
     // Times: physical integrates dl/s with the current at each segment's midpoint, read at the
@@ -111,7 +106,7 @@ PathEvaluation evaluate_path(const Eigen::Ref<const Eigen::MatrixX3d>& points, c
     // uses length / V.
     bool reachable = true;
     double t = options.start_time, t_eff = options.start_time, s_prev = V;
-    st.time(0) = effective_time(0) = t;
+    time(0) = effective_time(0) = t;
     for (Eigen::Index k = 0; k + 1 < m; ++k) {
         const double dl = seg_length(k);
         if (!physical) {
@@ -135,12 +130,28 @@ PathEvaluation evaluate_path(const Eigen::Ref<const Eigen::MatrixX3d>& points, c
                 s_prev = kUnreachableSpeedFraction * V;
             }
         }
-        st.time(k + 1) = t;
+        time(k + 1) = t;
         effective_time(k + 1) = t_eff;
     }
 
+    // Which per-sample quantities the checked limits need.
+    const bool check_pitch = std::isfinite(vehicle.pitch_max), check_yaw = std::isfinite(vehicle.yaw_rate_max);
+    const bool check_crab = physical && std::isfinite(vehicle.crab_angle_max);
+    const bool check_surge = !physical && std::isfinite(vehicle.surge_max);
+    const bool check_sway = !physical && std::isfinite(vehicle.sway_max);
+    const bool read_current = states || check_surge || check_sway || (physical && (check_pitch || check_yaw || check_crab));
+    if (states) {
+        states->position = points;
+        states->time = time;
+        states->ground_velocity.resize(m, 3);
+        states->water_velocity.resize(m, 3);
+        states->current.resize(m, 2);
+    }
+
     // Per-sample states, with the track direction at a sample the mean of its two segments'.
-    for (Eigen::Index k = 0; k < m; ++k) {
+    Eigen::VectorXd yaw(m), pitch(m), crab(m);
+    double max_surge = -kInf, max_sway = 0.0;
+    for (Eigen::Index k = 0; k < m && (read_current || check_pitch || check_yaw); ++k) {
         Eigen::Vector3d d;
         if (k == 0) d = seg_dir.row(0).transpose();
         else if (k == m - 1) d = seg_dir.row(m - 2).transpose();
@@ -148,56 +159,78 @@ PathEvaluation evaluate_path(const Eigen::Ref<const Eigen::MatrixX3d>& points, c
             d = (seg_dir.row(k - 1) + seg_dir.row(k)).transpose();
             d = d.norm() > 1e-12 ? Eigen::Vector3d(d.normalized()) : Eigen::Vector3d(seg_dir.row(k).transpose());
         }
-        const Velocity2 c = field.velocity(points(k, 0), points(k, 1), points(k, 2), effective_time(k));
-        st.current.row(k) = c.transpose();
+        const Velocity2 c = read_current ? field.velocity(points(k, 0), points(k, 1), points(k, 2), effective_time(k))
+                                         : Velocity2::Zero();
         const Eigen::Vector3d c3(c.x(), c.y(), 0.0);
+        Eigen::Vector3d ground, water;
         if (physical) {
             const double s = ground_speed(d, c, V);
-            Eigen::Vector3d w = (s > 0.0) ? Eigen::Vector3d(s * d - c3) : Eigen::Vector3d(V * d);
-            st.ground_velocity.row(k) = ((s > 0.0) ? Eigen::Vector3d(s * d) : Eigen::Vector3d(w + c3)).transpose();
-            st.water_velocity.row(k) = w.transpose();
-            st.yaw(k) = std::atan2(w.y(), w.x());
-            st.pitch(k) = std::atan2(-w.z(), std::hypot(w.x(), w.y()));
+            water = (s > 0.0) ? Eigen::Vector3d(s * d - c3) : Eigen::Vector3d(V * d);
+            ground = (s > 0.0) ? Eigen::Vector3d(s * d) : Eigen::Vector3d(water + c3);
+            yaw(k) = std::atan2(water.y(), water.x());
+            pitch(k) = std::atan2(-water.z(), std::hypot(water.x(), water.y()));
+            if (check_crab) {
+                const double denom = water.norm() * ground.norm();
+                crab(k) = denom > 0.0 ? std::acos(std::clamp(water.dot(ground) / denom, -1.0, 1.0)) : 0.0;
+            }
         } else {
             // Eq. 6 as written: ψ and θ of the path tangent, the current added to the
             // horizontal components. Its v_z = V sinθ points up; stored here in the z-down frame.
             const double psi = std::atan2(d.y(), d.x());
             const double theta = std::atan2(-d.z(), std::hypot(d.x(), d.y()));
-            st.yaw(k) = psi;
-            st.pitch(k) = theta;
-            st.ground_velocity.row(k) << V * std::cos(theta) * std::cos(psi) + c.x(),
-                V * std::cos(theta) * std::sin(psi) + c.y(), -V * std::sin(theta);
-            st.water_velocity.row(k) = (V * d).transpose();
+            yaw(k) = psi;
+            pitch(k) = theta;
+            ground << V * std::cos(theta) * std::cos(psi) + c.x(), V * std::cos(theta) * std::sin(psi) + c.y(),
+                -V * std::sin(theta);
+            water = V * d;
+            max_surge = std::max(max_surge, ground.x());
+            max_sway = std::max(max_sway, std::abs(ground.y()));
+        }
+        if (states) {
+            states->current.row(k) = c.transpose();
+            states->ground_velocity.row(k) = ground.transpose();
+            states->water_velocity.row(k) = water.transpose();
         }
     }
-    st.yaw_rate = yaw_rates(st.yaw, effective_time);
 
     Violations& viol = out.violations;
-    viol.pitch = max_excess(st.pitch, vehicle.pitch_max);
-    viol.yaw_rate = max_excess(st.yaw_rate, vehicle.yaw_rate_max);
-    double penalty = options.weight_pitch * viol.pitch + options.weight_yaw_rate * viol.yaw_rate;
+    double penalty = 0.0;
+    if (check_pitch) viol.pitch = max_excess(pitch, vehicle.pitch_max);
+    if (check_yaw || states) {
+        const Eigen::VectorXd rate = yaw_rates(yaw, effective_time);
+        if (check_yaw) viol.yaw_rate = max_excess(rate, vehicle.yaw_rate_max);
+        if (states) states->yaw_rate = rate;
+    }
+    if (states) {
+        states->yaw = yaw;
+        states->pitch = pitch;
+    }
+    penalty += options.weight_pitch * viol.pitch + options.weight_yaw_rate * viol.yaw_rate;
     if (physical) {
-        if (std::isfinite(vehicle.crab_angle_max)) {
-            Eigen::VectorXd crab(m);
-            for (Eigen::Index k = 0; k < m; ++k) {
-                const Eigen::Vector3d w = st.water_velocity.row(k).transpose();
-                const Eigen::Vector3d g = st.ground_velocity.row(k).transpose();
-                const double denom = w.norm() * g.norm();
-                crab(k) = denom > 0.0 ? std::acos(std::clamp(w.dot(g) / denom, -1.0, 1.0)) : 0.0;
-            }
-            viol.crab = max_excess(crab, vehicle.crab_angle_max);
-        }
+        if (check_crab) viol.crab = max_excess(crab, vehicle.crab_angle_max);
         penalty += options.weight_crab * viol.crab + options.weight_current * viol.current;
     } else {
-        if (std::isfinite(vehicle.surge_max) && m > 0)
-            viol.surge = std::max(0.0, st.ground_velocity.col(0).maxCoeff() - vehicle.surge_max);
-        viol.sway = max_excess(st.ground_velocity.col(1), vehicle.sway_max);
+        if (check_surge) viol.surge = std::max(0.0, max_surge - vehicle.surge_max);
+        if (check_sway) viol.sway = std::max(0.0, max_sway - vehicle.sway_max);
         penalty += options.weight_surge * viol.surge + options.weight_sway * viol.sway;
     }
     out.travel_time = reachable ? t - options.start_time : kInf;
     out.cost = (t_eff - options.start_time) + penalty;
     out.feasible = reachable && viol.total() == 0.0;
     return out;
+}
+}  // namespace
+
+PathEvaluation evaluate_path(const Eigen::Ref<const Eigen::MatrixX3d>& points, const CurrentField& field,
+                             const Vehicle& vehicle, const PathCostOptions& options) {
+    PathEvaluation out;
+    static_cast<PathCost&>(out) = evaluate(points, field, vehicle, options, &out.states);
+    return out;
+}
+
+PathCost path_cost(const Eigen::Ref<const Eigen::MatrixX3d>& points, const CurrentField& field, const Vehicle& vehicle,
+                   const PathCostOptions& options) {
+    return evaluate(points, field, vehicle, options, nullptr);
 }
 
 double straight_leg_time(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const CurrentField& field,

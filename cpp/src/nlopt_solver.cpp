@@ -76,7 +76,7 @@ double objective(unsigned n, const double* x, double* /*grad*/, void* data) {
         st.block.push_back(cost);
         if (static_cast<int>(st.block.size()) >= st.interval) {
             ++r.iterations;
-            r.log.record(r.iterations, r.evaluations, r.cost, r.violation, st.block);
+            r.log.record(r.iterations, r.evaluations, r.cost, r.violation, r.x, st.block);
             st.block.clear();
             if (st.options->callback && !st.options->callback(r.log)) {
                 st.stopped_by_callback = true;
@@ -156,7 +156,7 @@ Result NloptOptimizer::solve(const Problem& problem) const {
     if (st.error) std::rethrow_exception(st.error);
     if (!st.block.empty()) {
         ++result.iterations;
-        result.log.record(result.iterations, result.evaluations, result.cost, result.violation, st.block);
+        result.log.record(result.iterations, result.evaluations, result.cost, result.violation, result.x, st.block);
     }
     switch (code) {
         case NLOPT_SUCCESS:

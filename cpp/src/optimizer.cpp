@@ -46,8 +46,10 @@ double quantile(const std::vector<double>& sorted, double q) {
 }
 }  // namespace
 
-void IterationLog::record(int it, long evals, double best_cost, double best_viol, std::vector<double> costs) {
+void IterationLog::record(int it, long evals, double best_cost, double best_viol, const Eigen::VectorXd& best_point,
+                          std::vector<double> costs) {
     std::sort(costs.begin(), costs.end());
+    best_x.push_back(best_point);
     iteration.push_back(it);
     evaluations.push_back(evals);
     best.push_back(best_cost);
@@ -63,7 +65,9 @@ void IterationLog::record(int it, long evals, double best_cost, double best_viol
 bool IterationLog::operator==(const IterationLog& o) const {
     return iteration == o.iteration && evaluations == o.evaluations && best == o.best &&
            best_violation == o.best_violation && mean == o.mean && q25 == o.q25 && median == o.median &&
-           q75 == o.q75 && worst == o.worst;
+           q75 == o.q75 && worst == o.worst &&
+           std::equal(best_x.begin(), best_x.end(), o.best_x.begin(), o.best_x.end(),
+                      [](const Eigen::VectorXd& a, const Eigen::VectorXd& b) { return a.size() == b.size() && a == b; });
 }
 
 }  // namespace auvplan

@@ -2,43 +2,9 @@
 
 from __future__ import annotations
 
-import math
-import operator
 from typing import Any, Callable, Union
 
-from . import _core
-
-# Options whose values are not plain numbers; every other option takes the type of its default.
-_SPECIAL = {"initial_population": "array", "initial_point": "array", "callback": "callable"}
-
-
-def _option_names(options: Any) -> list:
-    return sorted(n for n in dir(options) if not n.startswith("_") and n != "seed")
-
-
-def _coerce(name: str, value: Any, kind: str) -> Any:
-    if kind == "int":
-        if isinstance(value, bool):
-            raise ValueError(f"{name} = {value!r}: must be an integer")
-        try:
-            return operator.index(value)
-        except TypeError:
-            raise ValueError(f"{name} = {value!r}: must be an integer") from None
-    if kind == "float":
-        if isinstance(value, (bool, str)) or value is None:
-            raise ValueError(f"{name} = {value!r}: must be a number")
-        try:
-            v = float(value)
-        except (TypeError, ValueError):
-            raise ValueError(f"{name} = {value!r}: must be a number") from None
-        if math.isnan(v):
-            raise ValueError(f"{name} = {value!r}: must not be NaN")
-        return v
-    if kind == "callable":
-        if value is not None and not callable(value):
-            raise ValueError(f"{name} = {value!r}: must be callable or None")
-        return value
-    return value  # arrays are checked by shape in the core
+from . import _core, _options
 
 
 def minimize(
@@ -65,9 +31,7 @@ def minimize(
     """
     if not isinstance(solver, str):
         raise ValueError(f"solver = {solver!r}: must be a name such as 'foa' or 'nlopt:GN_CRS2_LM'")
-    seed = _coerce("seed", seed, "int")
-    if seed < 0 or seed >= 2**64:
-        raise ValueError(f"seed = {seed!r}: must lie in [0, 2**64)")
+    seed = _options.seed_value(seed)
     settings = _core.SolverSettings()
     if solver == "foa":
         target = settings.foa
@@ -76,17 +40,6 @@ def minimize(
     else:
         _core._minimize("sphere", [[0.0, 1.0]], solver, settings)  # raises, listing the known solvers
         raise AssertionError("unreachable")
-    valid = _option_names(target)
-    for name, value in options.items():
-        if name not in valid:
-            raise ValueError(f"{name} = {value!r}: not an option of solver {solver!r}; valid: {', '.join(valid)}")
-        kind = _SPECIAL.get(name) or ("int" if isinstance(getattr(target, name), int) else "float")
-        value = _coerce(name, value, kind)
-        if kind == "int" and value < 0:
-            raise ValueError(f"{name} = {value!r}: must be non-negative")
-        try:
-            setattr(target, name, value)
-        except TypeError:
-            raise ValueError(f"{name} = {value!r}: out of range") from None
+    _options.apply(options, _options.fields(target), f"solver {solver!r}")
     target.seed = seed
     return _core._minimize(objective, bounds, solver, settings)

@@ -29,6 +29,10 @@ public:
     Eigen::MatrixX3d sample(int m) const;
     /// m >= 2 points evenly spaced in arc length (first and last are the end points).
     Eigen::MatrixX3d sample_arc_length(int m) const;
+    /// The (m, n) matrix of the n basis functions at parameters u (m,), u in [0, 1]: the samples
+    /// at u are basis_matrix(u) * control_points(). Rows sum to 1. With it a fixed sampling of a
+    /// spline whose control points change is one matrix product.
+    Eigen::MatrixXd basis_matrix(const Eigen::VectorXd& u) const;
     /// Total arc length (Gauss-Legendre on each knot span).
     double length() const;
     /// Arc length from 0 to u.

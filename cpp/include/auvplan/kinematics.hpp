@@ -60,18 +60,27 @@ struct PathStates {
     Eigen::MatrixX2d current;           ///< current read at the sample and its time (m/s)
 };
 
-struct PathEvaluation {
+/// The scalar outcome of a path evaluation (no per-sample states).
+struct PathCost {
     double travel_time = 0.0;  ///< T_℘ (s); +inf when the current makes the track unreachable
     double length = 0.0;       ///< path length (m)
     double cost = 0.0;         ///< C_℘ = T_℘ + Σ ε·violation (finite even when unreachable)
     Violations violations;
     bool feasible = true;      ///< reachable and every checked limit satisfied
+};
+
+struct PathEvaluation : PathCost {
     PathStates states;
 };
 
 /// Evaluates a path given by m >= 2 samples (m,3). Samples that repeat a point are an error.
 PathEvaluation evaluate_path(const Eigen::Ref<const Eigen::MatrixX3d>& points, const CurrentField& field,
                              const Vehicle& vehicle, const PathCostOptions& options = {});
+
+/// The same numbers as evaluate_path without the per-sample states: the planners' inner loop.
+/// The current is read at the samples only when a checked limit needs the heading there.
+PathCost path_cost(const Eigen::Ref<const Eigen::MatrixX3d>& points, const CurrentField& field,
+                   const Vehicle& vehicle, const PathCostOptions& options = {});
 
 /// Ground speed along unit track direction d (3D) in horizontal current c: the positive root of
 /// |s d - c| = V, or a value <= 0 / NaN when the vehicle cannot hold the track.

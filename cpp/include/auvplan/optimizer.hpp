@@ -58,10 +58,14 @@ struct IterationLog {
     std::vector<double> median;
     std::vector<double> q75;
     std::vector<double> worst;
+    /// The best point so far at each entry, so that a planner can tell what its cost was made of
+    /// (the per-constraint violations of the paper's Fig. 3b) without re-running the solver.
+    std::vector<Eigen::VectorXd> best_x;
 
     std::size_t size() const { return iteration.size(); }
     /// Appends an entry summarising the costs of one iteration's population.
-    void record(int it, long evals, double best_cost, double best_viol, std::vector<double> population_costs);
+    void record(int it, long evals, double best_cost, double best_viol, const Eigen::VectorXd& best_point,
+                std::vector<double> population_costs);
     bool operator==(const IterationLog& other) const;
 };
 

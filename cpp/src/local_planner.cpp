@@ -1,0 +1,222 @@
+#include "auvplan/local_planner.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "auvplan/detail/check.hpp"
+#include "auvplan/detail/random.hpp"
+#include "auvplan/units.hpp"
+
+namespace auvplan {
+
+namespace {
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+/// A candidate decision vector with its evaluation on the output samples.
+struct Candidate {
+    Eigen::VectorXd x;
+    PathEvaluation evaluation;
+};
+
+/// Ranks outcomes: reachable and within limits first (by time), then reachable (by cost), then
+/// the rest (by cost). The penalised cost alone could prefer a slightly violating path.
+bool better(const PathEvaluation& a, const PathEvaluation& b) {
+    auto rank = [](const PathEvaluation& e) { return e.feasible ? 0 : (std::isfinite(e.travel_time) ? 1 : 2); };
+    if (rank(a) != rank(b)) return rank(a) < rank(b);
+    return rank(a) == 0 ? a.travel_time < b.travel_time : a.cost < b.cost;
+}
+
+std::string describe_violations(const Violations& v) {
+    std::string s;
+    auto add = [&](const char* name, double value, const char* unit) {
+        if (value > 0.0) s += std::string(s.empty() ? "" : ", ") + name + " by " + detail::to_text(value) + " " + unit;
+    };
+    add("surge v_x", v.surge, "m/s");
+    add("sway v_y", v.sway, "m/s");
+    add("pitch", v.pitch, "rad");
+    add("yaw rate", v.yaw_rate, "rad/s");
+    add("crab angle", v.crab, "rad");
+    return s;
+}
+
+/// The per-iteration log of the search, with each best-so-far point's violations.
+LocalPathLog make_log(const IterationLog& log, const LocalPathProblem& problem) {
+    LocalPathLog out;
+    out.iteration = log.iteration;
+    out.evaluations = log.evaluations;
+    out.best = log.best;
+    out.mean = log.mean;
+    out.q25 = log.q25;
+    out.median = log.median;
+    out.q75 = log.q75;
+    out.worst = log.worst;
+    PathCost c;
+    for (std::size_t i = 0; i < log.size(); ++i) {
+        if (i == 0 || !(log.best_x[i].size() == log.best_x[i - 1].size() && log.best_x[i] == log.best_x[i - 1]))
+            c = problem.evaluate_cost(log.best_x[i]);
+        out.travel_time.push_back(c.travel_time);
+        out.surge.push_back(c.violations.surge);
+        out.sway.push_back(c.violations.sway);
+        out.pitch.push_back(c.violations.pitch);
+        out.yaw_rate.push_back(c.violations.yaw_rate);
+        out.crab.push_back(c.violations.crab);
+        out.current.push_back(c.violations.current);
+    }
+    return out;
+}
+}  // namespace
+
+std::string to_string(LocalPathStatus status) {
+    switch (status) {
+        case LocalPathStatus::Feasible: return "feasible";
+        case LocalPathStatus::LimitsViolated: return "limits_violated";
+        case LocalPathStatus::Unreachable: return "unreachable";
+    }
+    return "unknown";
+}
+
+LocalPathOptions::LocalPathOptions() {
+    settings.foa.iterations = 100;  // the paper's Fig. 3
+    settings.nlopt.max_evaluations = static_cast<long>(settings.foa.population) * (settings.foa.iterations + 1);
+    // A coarse lattice: the seed needs the right side of each vortex, not the last second.
+    reference.grid_cells = 48;
+    reference.stencil_radius = 3;
+    reference.relax_sweeps = 6;
+    reference.window_margin = 0.6;
+}
+
+void LocalPathOptions::validate() const {
+    make_optimizer(solver, settings);  // checks the name and the settings it uses
+    problem.validate();
+    if (reference_seed) reference.validate();
+    if (!polish.empty()) {
+        if (polish.rfind("nlopt:", 0) != 0)
+            detail::fail_argument("polish", "'" + polish + "'", "must be '' or an 'nlopt:<ALGORITHM>' solver name");
+        make_optimizer(polish, settings);
+        if (polish_evaluations < 1)
+            detail::fail_argument("polish_evaluations", polish_evaluations, "must be at least 1 (or polish = '')");
+    }
+    if (spread_candidates < 0) detail::fail_argument("spread_candidates", spread_candidates, "must be non-negative");
+    if (initial_path.rows() == 1) detail::fail_argument("initial_path.shape[0]", 1, "needs 0 (none) or at least 2 points");
+    if (!initial_path.allFinite()) detail::fail_argument("initial_path", "non-finite entry", "must be finite");
+    if (output_samples < 2) detail::fail_argument("output_samples", output_samples, "must be at least 2");
+}
+
+LocalPathPlanner::LocalPathPlanner(LocalPathOptions options) : options_(std::move(options)) { options_.validate(); }
+
+LocalPath LocalPathPlanner::plan(const Eigen::Vector3d& start, const Eigen::Vector3d& goal, const CurrentField& field,
+                                 const Vehicle& vehicle) const {
+    const auto clock_start = std::chrono::steady_clock::now();
+    const LocalPathOptions& o = options_;
+    const LocalPathProblem problem(start, goal, field, vehicle, o.problem);
+    const int d = problem.dimension();
+    LocalPath out;
+    out.seed = o.settings.foa.seed;
+    out.solver = o.solver;
+    out.reference_time = std::nan("");
+
+    auto evaluate = [&](const Eigen::VectorXd& x) {
+        ++out.evaluations;
+        return evaluate_path(problem.path(x, o.output_samples), field, vehicle, o.problem.cost);
+    };
+
+    // Seeds: the previous path, the reference path, the straight leg, in that order.
+    std::vector<Eigen::VectorXd> seeds;
+    if (o.initial_path.rows() >= 2) seeds.push_back(problem.fit(o.initial_path));
+    std::string reference_message;
+    if (o.reference_seed) {
+        ReferencePlannerOptions ro = o.reference;
+        ro.start_time = o.problem.cost.start_time;
+        const ReferencePath ref = plan_reference_path(start, goal, field, vehicle.speed, ro);
+        out.reference_time = ref.travel_time;
+        if (ref.reachable) seeds.push_back(problem.fit(ref.points));
+        else reference_message = ref.message;
+    }
+    const Eigen::VectorXd straight = problem.straight();
+    seeds.push_back(straight);
+
+    // The best seed leads; then the other seeds, cross-track bulges of the straight leg and
+    // jittered copies of the best seed. The FOA draws the rest of its population uniformly.
+    std::vector<Candidate> finalists;
+    for (const auto& x : seeds) finalists.push_back({x, evaluate(x)});
+    out.straight_time = finalists.back().evaluation.travel_time;
+    std::stable_sort(finalists.begin(), finalists.end(),
+                     [](const Candidate& a, const Candidate& b) { return better(a.evaluation, b.evaluation); });
+    std::vector<Eigen::VectorXd> initial;
+    for (const auto& c : finalists) initial.push_back(c.x);
+    const Eigen::VectorXd lb = problem.lower_bounds(), ub = problem.upper_bounds();
+    const int n = o.problem.control_points, per_point = d / n;
+    for (int k = 0; k < o.spread_candidates; ++k) {
+        // Amplitudes ±1/3, ±2/3, ±1 of the window's half-width, ...
+        const double amplitude = (k % 2 == 0 ? 1.0 : -1.0) * ((k / 2) % 3 + 1) / 3.0 * ub(1);
+        Eigen::VectorXd x = straight;
+        for (int i = 0; i < n; ++i) x(per_point * i + 1) = amplitude * std::sin(units::kPi * (i + 1.0) / (n + 1.0));
+        initial.push_back(x.cwiseMax(lb).cwiseMin(ub));
+    }
+    detail::Rng jitter(o.settings.foa.seed ^ 0x9e3779b97f4a7c15ULL);
+    for (int k = 0; k < o.spread_candidates; ++k) {
+        Eigen::VectorXd x = initial.front();
+        for (int j = 0; j < d; ++j) x(j) += 0.05 * (ub(j) - lb(j)) * (jitter.uniform01() - 0.5);
+        initial.push_back(x.cwiseMax(lb).cwiseMin(ub));
+    }
+
+    SolverSettings settings = o.settings;
+    const int rows = std::min<int>(static_cast<int>(initial.size()), settings.foa.population);
+    settings.foa.initial_population.resize(rows, d);
+    for (int r = 0; r < rows; ++r) settings.foa.initial_population.row(r) = initial[static_cast<std::size_t>(r)].transpose();
+    settings.nlopt.initial_point = initial.front();
+    const Result result = make_optimizer(o.solver, settings)->solve(problem);
+    out.solver_status = result.status;
+    out.evaluations += result.evaluations;
+    out.log = make_log(result.log, problem);
+    finalists.push_back({result.x, evaluate(result.x)});
+
+    if (!o.polish.empty() && result.status != Status::TimeLimit) {
+        SolverSettings polish = o.settings;
+        polish.nlopt.max_evaluations = o.polish_evaluations;
+        polish.nlopt.initial_point = result.x;
+        polish.nlopt.callback = nullptr;
+        const Result polished = make_optimizer(o.polish, polish)->solve(problem);
+        out.evaluations += polished.evaluations;
+        finalists.push_back({polished.x, evaluate(polished.x)});
+    }
+
+    const auto best = std::min_element(finalists.begin(), finalists.end(), [](const Candidate& a, const Candidate& b) {
+        return better(a.evaluation, b.evaluation);
+    });
+    PathEvaluation& e = best->evaluation;
+    out.x = best->x;
+    out.control_points = problem.control_points(best->x);
+    out.points = e.states.position;
+    out.travel_time = e.travel_time;
+    out.cost = e.cost;
+    out.length = e.length;
+    out.violations = e.violations;
+    out.feasible = e.feasible;
+    out.states = std::move(e.states);
+    if (out.feasible) {
+        out.status = LocalPathStatus::Feasible;
+    } else if (std::isfinite(out.travel_time)) {
+        out.status = LocalPathStatus::LimitsViolated;
+        out.message = "the best path found breaks the vehicle's limits: " + describe_violations(out.violations);
+    } else {
+        out.status = LocalPathStatus::Unreachable;
+        out.message = reference_message.empty()
+                          ? "no reachable path found: on every candidate the current beats the vehicle (speed " +
+                                detail::to_text(vehicle.speed) + " m/s) somewhere, by up to " +
+                                detail::to_text(out.violations.current) + " m/s on the best one"
+                          : reference_message;
+    }
+    out.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - clock_start).count();
+    return out;
+}
+
+LocalPath plan_local_path(const Eigen::Vector3d& start, const Eigen::Vector3d& goal, const CurrentField& field,
+                          const Vehicle& vehicle, const LocalPathOptions& options) {
+    return LocalPathPlanner(options).plan(start, goal, field, vehicle);
+}
+
+}  // namespace auvplan
