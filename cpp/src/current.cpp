@@ -172,18 +172,34 @@ void check_snapshot(const std::string& name, const Eigen::MatrixXd& m, Eigen::In
     if (!m.allFinite()) detail::fail_argument(name, "NaN or inf entry", "values must be finite");
 }
 
-/// Locates q on axis: index i of the cell [a_i, a_i+1] and the fraction in it. Returns false
-/// when q lies outside (then i/frac describe the clamped position).
-bool locate(const Eigen::VectorXd& axis, double q, Eigen::Index& i, double& frac) {
+/// The cell i and fraction of q on an increasing axis; false (q clamped) outside it. An evenly
+/// spaced axis (step > 0) is indexed directly instead of searched.
+inline bool locate(const Eigen::VectorXd& axis, double q, Eigen::Index& i, double& frac, double step = 0.0) {
     const Eigen::Index n = axis.size();  // >= 2: a one-entry time axis is steady and never located
     bool inside = true;
     if (!(q >= axis(0))) { q = axis(0); inside = false; }            // also catches NaN
     else if (q > axis(n - 1)) { q = axis(n - 1); inside = false; }
-    const double* begin = axis.data();
-    const double* it = std::upper_bound(begin, begin + n, q);
-    i = std::clamp<Eigen::Index>((it - begin) - 1, 0, n - 2);
+    if (step > 0.0) {
+        i = std::min<Eigen::Index>(static_cast<Eigen::Index>((q - axis(0)) / step), n - 2);
+        // Round-off at a cell boundary: step to the cell that really holds q.
+        if (q < axis(i) && i > 0) --i;
+        else if (q > axis(i + 1) && i < n - 2) ++i;
+    } else {
+        const double* begin = axis.data();
+        const double* it = std::upper_bound(begin, begin + n, q);
+        i = std::clamp<Eigen::Index>((it - begin) - 1, 0, n - 2);
+    }
     frac = (q - axis(i)) / (axis(i + 1) - axis(i));
     return inside;
+}
+
+/// The spacing of an evenly spaced axis (to 1e-9 of a cell), 0 when uneven.
+double even_step(const Eigen::VectorXd& axis) {
+    const Eigen::Index n = axis.size();
+    const double step = (axis(n - 1) - axis(0)) / static_cast<double>(n - 1);
+    for (Eigen::Index k = 0; k < n; ++k)
+        if (std::abs(axis(k) - (axis(0) + step * static_cast<double>(k))) > 1e-9 * step) return 0.0;
+    return step;
 }
 
 }  // namespace
@@ -208,31 +224,50 @@ GridCurrentField::GridCurrentField(Eigen::VectorXd x, Eigen::VectorXd y, Eigen::
         check_snapshot(nt > 1 ? "u[" + std::to_string(k) + "]" : "u", u_[k], y_.size(), x_.size());
         check_snapshot(nt > 1 ? "v[" + std::to_string(k) + "]" : "v", v_[k], y_.size(), x_.size());
     }
+    x_step_ = even_step(x_);
+    y_step_ = even_step(y_);
+    const Eigen::Index nx = x_.size(), ny = y_.size();
+    uv_.resize(2 * nt * static_cast<std::size_t>(nx * ny));
+    for (std::size_t k = 0; k < nt; ++k)
+        for (Eigen::Index j = 0; j < ny; ++j)
+            for (Eigen::Index i = 0; i < nx; ++i) {
+                const std::size_t at = 2 * ((k * static_cast<std::size_t>(ny) + static_cast<std::size_t>(j)) *
+                                                static_cast<std::size_t>(nx) + static_cast<std::size_t>(i));
+                uv_[at] = u_[k](j, i);
+                uv_[at + 1] = v_[k](j, i);
+            }
+}
+
+void GridCurrentField::throw_outside(double x, double y, double t) const {
+    throw DomainError("GridCurrentField: point (x = " + detail::to_text(x) + ", y = " + detail::to_text(y) +
+                      ", t = " + detail::to_text(t) + ") is outside the field's domain x in [" +
+                      detail::to_text(x_(0)) + ", " + detail::to_text(x_(x_.size() - 1)) + "], y in [" +
+                      detail::to_text(y_(0)) + ", " + detail::to_text(y_(y_.size() - 1)) + "], t in [" +
+                      detail::to_text(t_(0)) + ", " + detail::to_text(t_(t_.size() - 1)) + "]");
 }
 
 Velocity2 GridCurrentField::velocity(double x, double y, double, double t) const {
     Eigen::Index i = 0, j = 0, n = 0;
     double fx = 0.0, fy = 0.0, ft = 0.0;
-    const bool in_x = locate(x_, x, i, fx);
-    const bool in_y = locate(y_, y, j, fy);
-    const bool in_t = is_steady() || locate(t_, t, n, ft);  // a steady field has every time
+    const bool in_x = locate(x_, x, i, fx, x_step_);
+    const bool in_y = locate(y_, y, j, fy, y_step_);
+    const bool in_t = t_.size() <= 1 || locate(t_, t, n, ft);  // a steady field has every time
     if (!(in_x && in_y && in_t)) {
         if (policy_ == OutOfDomain::Zero) return Velocity2::Zero();
-        if (policy_ == OutOfDomain::Error)
-            throw DomainError("GridCurrentField: point (x = " + detail::to_text(x) + ", y = " + detail::to_text(y) +
-                              ", t = " + detail::to_text(t) + ") is outside the field's domain x in [" +
-                              detail::to_text(x_(0)) + ", " + detail::to_text(x_(x_.size() - 1)) + "], y in [" +
-                              detail::to_text(y_(0)) + ", " + detail::to_text(y_(y_.size() - 1)) + "], t in [" +
-                              detail::to_text(t_(0)) + ", " + detail::to_text(t_(t_.size() - 1)) + "]");
+        if (policy_ == OutOfDomain::Error) throw_outside(x, y, t);
     }
-    auto bilinear = [&](const Eigen::MatrixXd& m) {
-        const double a = m(j, i) * (1 - fx) + m(j, i + 1) * fx;
-        const double b = m(j + 1, i) * (1 - fx) + m(j + 1, i + 1) * fx;
-        return a * (1 - fy) + b * fy;
+    // u and v interleaved per node, snapshot by snapshot: a cell's four corners are two runs
+    // of four doubles.
+    const Eigen::Index nx = x_.size(), ny = y_.size();
+    auto bilinear = [&](Eigen::Index snapshot) {
+        const double* lo = uv_.data() + 2 * ((snapshot * ny + j) * nx + i);
+        const double* hi = lo + 2 * nx;
+        const double gx = 1.0 - fx, gy = 1.0 - fy;
+        return Velocity2((lo[0] * gx + lo[2] * fx) * gy + (hi[0] * gx + hi[2] * fx) * fy,
+                         (lo[1] * gx + lo[3] * fx) * gy + (hi[1] * gx + hi[3] * fx) * fy);
     };
-    const auto k = static_cast<std::size_t>(n);
-    Velocity2 c(bilinear(u_[k]), bilinear(v_[k]));
-    if (ft > 0.0) c = (1.0 - ft) * c + ft * Velocity2(bilinear(u_[k + 1]), bilinear(v_[k + 1]));
+    Velocity2 c = bilinear(n);
+    if (ft > 0.0) c = (1.0 - ft) * c + ft * bilinear(n + 1);
     return c;
 }
 

@@ -17,8 +17,6 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 /// that the cost stays finite and ordered for the optimisers.
 constexpr double kUnreachableSpeedFraction = 0.05;
 
-double wrap_angle(double a) { return std::remainder(a, 2.0 * units::kPi); }
-
 /// How far the current beats the vehicle on track direction d: 0 when reachable.
 double current_shortfall(const Eigen::Vector3d& d, const Velocity2& c, double speed) {
     const double cd = c.x() * d.x() + c.y() * d.y();
@@ -28,22 +26,22 @@ double current_shortfall(const Eigen::Vector3d& d, const Velocity2& c, double sp
     return std::max(0.0, -(cd + std::sqrt(disc)));
 }
 
-/// ψ̇ by central differences of the unwrapped yaw over the given times (one-sided at the ends).
-Eigen::VectorXd yaw_rates(const Eigen::VectorXd& yaw, const Eigen::VectorXd& time) {
-    const Eigen::Index m = yaw.size();
-    Eigen::VectorXd rate = Eigen::VectorXd::Zero(m);
-    for (Eigen::Index k = 0; k < m; ++k) {
-        const Eigen::Index a = std::max<Eigen::Index>(k - 1, 0), b = std::min<Eigen::Index>(k + 1, m - 1);
-        const double dt = time(b) - time(a);
-        if (b > a && dt > 0.0) rate(k) = wrap_angle(yaw(b) - yaw(a)) / dt;
-    }
-    return rate;
+[[noreturn, gnu::cold, gnu::noinline]] void fail_repeated_sample(Eigen::Index k) {
+    detail::fail_argument("points[" + std::to_string(k + 1) + "]", "a repeat of points[" + std::to_string(k) + "]",
+                          "consecutive samples must differ");
 }
 
-double max_excess(const Eigen::VectorXd& values, double limit) {
-    if (!std::isfinite(limit) || values.size() == 0) return 0.0;
-    return std::max(0.0, values.cwiseAbs().maxCoeff() - limit);
+/// The signed angle from horizontal unit vector a to b (rad, in [-π, π]).
+double turn_angle(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+    return std::atan2(a.x() * b.y() - a.y() * b.x(), a.dot(b));
 }
+
+/// Horizontal unit heading of w; east when w has no horizontal part (a vertical move).
+Eigen::Vector2d heading_of(const Eigen::Vector3d& w) {
+    const double h = std::sqrt(w.x() * w.x() + w.y() * w.y());
+    return h > 0.0 ? Eigen::Vector2d(w.x() / h, w.y() / h) : Eigen::Vector2d::UnitX();
+}
+
 }  // namespace
 
 CostModel cost_model_from_string(const std::string& name) {
@@ -91,9 +89,7 @@ PathCost evaluate(const Eigen::Ref<const Eigen::MatrixX3d>& points, const Curren
     for (Eigen::Index k = 0; k + 1 < m; ++k) {
         const Eigen::Vector3d delta = (points.row(k + 1) - points.row(k)).transpose();
         seg_length(k) = delta.norm();
-        if (!(seg_length(k) > 0.0))
-            detail::fail_argument("points[" + std::to_string(k + 1) + "]", "a repeat of points[" + std::to_string(k) + "]",
-                                  "consecutive samples must differ");
+        if (!(seg_length(k) > 0.0)) fail_repeated_sample(k);
         seg_dir.row(k) = (delta / seg_length(k)).transpose();
     }
 
@@ -105,6 +101,7 @@ PathCost evaluate(const Eigen::Ref<const Eigen::MatrixX3d>& points, const Curren
     // time the vehicle gets there (estimated with the previous segment's ground speed); paper
     // uses length / V.
     bool reachable = true;
+    const bool steady = field.is_steady();
     double t = options.start_time, t_eff = options.start_time, s_prev = V;
     time(0) = effective_time(0) = t;
     for (Eigen::Index k = 0; k + 1 < m; ++k) {
@@ -114,7 +111,7 @@ PathCost evaluate(const Eigen::Ref<const Eigen::MatrixX3d>& points, const Curren
             t_eff = t;
         } else {
             const Eigen::Vector3d mid = 0.5 * (points.row(k) + points.row(k + 1)).transpose();
-            const double t_mid = field.is_steady() ? t_eff : t_eff + 0.5 * dl / s_prev;
+            const double t_mid = steady ? t_eff : t_eff + 0.5 * dl / s_prev;
             const Velocity2 c = field.velocity(mid.x(), mid.y(), mid.z(), t_mid);
             const Eigen::Vector3d d = seg_dir.row(k).transpose();
             const double s = ground_speed(d, c, V);
@@ -143,13 +140,19 @@ PathCost evaluate(const Eigen::Ref<const Eigen::MatrixX3d>& points, const Curren
     if (states) {
         states->position = points;
         states->time = time;
+        states->yaw.resize(m);
+        states->pitch.resize(m);
         states->ground_velocity.resize(m, 3);
         states->water_velocity.resize(m, 3);
         states->current.resize(m, 2);
     }
 
     // Per-sample states, with the track direction at a sample the mean of its two segments'.
-    Eigen::VectorXd yaw(m), pitch(m), crab(m);
+    // Without states, an angle is computed only where a cheap bound says the limit may be
+    // broken, so the violations are the same (to round-off) at a fraction of the cost.
+    Violations& viol = out.violations;
+    const double tan_pitch_max = vehicle.pitch_max < units::kPi / 2 ? std::tan(vehicle.pitch_max) : kInf;
+    std::vector<Eigen::Vector2d> heading(check_yaw || states ? static_cast<std::size_t>(m) : 0);
     double max_surge = -kInf, max_sway = 0.0;
     for (Eigen::Index k = 0; k < m && (read_current || check_pitch || check_yaw); ++k) {
         Eigen::Vector3d d;
@@ -162,52 +165,59 @@ PathCost evaluate(const Eigen::Ref<const Eigen::MatrixX3d>& points, const Curren
         const Velocity2 c = read_current ? field.velocity(points(k, 0), points(k, 1), points(k, 2), effective_time(k))
                                          : Velocity2::Zero();
         const Eigen::Vector3d c3(c.x(), c.y(), 0.0);
-        Eigen::Vector3d ground, water;
+        Eigen::Vector3d ground, water, body;  // body: the vector whose yaw and pitch are checked
         if (physical) {
+            // The heading through the water, along s·d - c.
             const double s = ground_speed(d, c, V);
             water = (s > 0.0) ? Eigen::Vector3d(s * d - c3) : Eigen::Vector3d(V * d);
             ground = (s > 0.0) ? Eigen::Vector3d(s * d) : Eigen::Vector3d(water + c3);
-            yaw(k) = std::atan2(water.y(), water.x());
-            pitch(k) = std::atan2(-water.z(), std::hypot(water.x(), water.y()));
+            body = water;
             if (check_crab) {
                 const double denom = water.norm() * ground.norm();
-                crab(k) = denom > 0.0 ? std::acos(std::clamp(water.dot(ground) / denom, -1.0, 1.0)) : 0.0;
+                const double crab = denom > 0.0 ? std::acos(std::clamp(water.dot(ground) / denom, -1.0, 1.0)) : 0.0;
+                viol.crab = std::max(viol.crab, crab - vehicle.crab_angle_max);
             }
         } else {
             // Eq. 6 as written: ψ and θ of the path tangent, the current added to the
             // horizontal components. Its v_z = V sinθ points up; stored here in the z-down frame.
-            const double psi = std::atan2(d.y(), d.x());
-            const double theta = std::atan2(-d.z(), std::hypot(d.x(), d.y()));
-            yaw(k) = psi;
-            pitch(k) = theta;
-            ground << V * std::cos(theta) * std::cos(psi) + c.x(), V * std::cos(theta) * std::sin(psi) + c.y(),
-                -V * std::sin(theta);
+            ground = V * d + c3;
             water = V * d;
+            body = d;
             max_surge = std::max(max_surge, ground.x());
             max_sway = std::max(max_sway, std::abs(ground.y()));
         }
+        const double horizontal = std::sqrt(body.x() * body.x() + body.y() * body.y());
+        if (states || (check_pitch && std::abs(body.z()) > tan_pitch_max * horizontal)) {
+            const double pitch = std::atan2(-body.z(), horizontal);  // nose-up positive, z down
+            if (check_pitch) viol.pitch = std::max(viol.pitch, std::abs(pitch) - vehicle.pitch_max);
+            if (states) states->pitch(k) = pitch;
+        }
+        if (!heading.empty()) heading[static_cast<std::size_t>(k)] = heading_of(body);
         if (states) {
+            states->yaw(k) = std::atan2(body.y(), body.x());
             states->current.row(k) = c.transpose();
             states->ground_velocity.row(k) = ground.transpose();
             states->water_velocity.row(k) = water.transpose();
         }
     }
 
-    Violations& viol = out.violations;
-    double penalty = 0.0;
-    if (check_pitch) viol.pitch = max_excess(pitch, vehicle.pitch_max);
-    if (check_yaw || states) {
-        const Eigen::VectorXd rate = yaw_rates(yaw, effective_time);
-        if (check_yaw) viol.yaw_rate = max_excess(rate, vehicle.yaw_rate_max);
-        if (states) states->yaw_rate = rate;
+    // ψ̇ by central differences over the times (one-sided at the ends). The angle between two
+    // unit headings is at most π/2 times their distance, which settles most samples unseen.
+    if (states) states->yaw_rate = Eigen::VectorXd::Zero(m);
+    for (Eigen::Index k = 0; k < m && !heading.empty(); ++k) {
+        const Eigen::Index a = std::max<Eigen::Index>(k - 1, 0), b = std::min<Eigen::Index>(k + 1, m - 1);
+        const double dt = effective_time(b) - effective_time(a);
+        if (!(b > a && dt > 0.0)) continue;
+        const Eigen::Vector2d& ha = heading[static_cast<std::size_t>(a)];
+        const Eigen::Vector2d& hb = heading[static_cast<std::size_t>(b)];
+        if (!states && 0.5 * units::kPi * (hb - ha).norm() <= vehicle.yaw_rate_max * dt) continue;
+        const double rate = turn_angle(ha, hb) / dt;
+        if (states) states->yaw_rate(k) = rate;
+        if (check_yaw) viol.yaw_rate = std::max(viol.yaw_rate, std::abs(rate) - vehicle.yaw_rate_max);
     }
-    if (states) {
-        states->yaw = yaw;
-        states->pitch = pitch;
-    }
-    penalty += options.weight_pitch * viol.pitch + options.weight_yaw_rate * viol.yaw_rate;
+
+    double penalty = options.weight_pitch * viol.pitch + options.weight_yaw_rate * viol.yaw_rate;
     if (physical) {
-        if (check_crab) viol.crab = max_excess(crab, vehicle.crab_angle_max);
         penalty += options.weight_crab * viol.crab + options.weight_current * viol.current;
     } else {
         if (check_surge) viol.surge = std::max(0.0, max_surge - vehicle.surge_max);

@@ -82,9 +82,9 @@ LocalPathOptions::LocalPathOptions() {
     settings.foa.iterations = 100;  // the paper's Fig. 3
     settings.nlopt.max_evaluations = static_cast<long>(settings.foa.population) * (settings.foa.iterations + 1);
     // A coarse lattice: the seed needs the right side of each vortex, not the last second.
-    reference.grid_cells = 48;
-    reference.stencil_radius = 3;
-    reference.relax_sweeps = 6;
+    reference.grid_cells = 32;
+    reference.stencil_radius = 2;
+    reference.relax_sweeps = 4;
     reference.window_margin = 0.6;
 }
 
@@ -123,26 +123,54 @@ LocalPath LocalPathPlanner::plan(const Eigen::Vector3d& start, const Eigen::Vect
         return evaluate_path(problem.path(x, o.output_samples), field, vehicle, o.problem.cost);
     };
 
-    // Seeds: the previous path, the reference path, the straight leg, in that order.
-    std::vector<Eigen::VectorXd> seeds;
-    if (o.initial_path.rows() >= 2) seeds.push_back(problem.fit(o.initial_path));
+    // Seeds: the straight leg, the previous path and the reference path.
+    std::vector<Candidate> finalists;
+    const Eigen::VectorXd straight = problem.straight();
+    finalists.push_back({straight, evaluate(straight)});
+    out.straight_time = finalists.back().evaluation.travel_time;
+    if (o.initial_path.rows() >= 2) {
+        const Eigen::VectorXd warm = problem.fit(o.initial_path);
+        finalists.push_back({warm, evaluate(warm)});
+    }
+    auto reachable_seed = [&] {
+        return std::any_of(finalists.begin(), finalists.end(),
+                           [](const Candidate& c) { return std::isfinite(c.evaluation.travel_time); });
+    };
     std::string reference_message;
     if (o.reference_seed) {
+        // Where the current beats the vehicle, a coarse lattice may miss the narrow cone of
+        // headings that gets through, or its path may not survive the fit: refine the lattice
+        // (up to twice) while no seed is reachable. Elsewhere the coarse one is enough.
         ReferencePlannerOptions ro = o.reference;
         ro.start_time = o.problem.cost.start_time;
-        const ReferencePath ref = plan_reference_path(start, goal, field, vehicle.speed, ro);
-        out.reference_time = ref.travel_time;
-        if (ref.reachable) seeds.push_back(problem.fit(ref.points));
-        else reference_message = ref.message;
+        const bool had_reachable = reachable_seed();
+        for (int level = 0; level < 3; ++level) {
+            const ReferencePath ref = plan_reference_path(start, goal, field, vehicle.speed, ro);
+            out.reference_time = ref.travel_time;
+            reference_message = ref.reachable ? "" : ref.message;
+            if (ref.reachable) {
+                const Eigen::VectorXd fitted = problem.fit(ref.points);
+                finalists.push_back({fitted, evaluate(fitted)});
+            }
+            if (had_reachable || reachable_seed()) break;
+            ro.grid_cells *= 2;
+            ro.stencil_radius = std::min(ro.stencil_radius + 1, 4);
+            ro.relax_sweeps *= 2;
+        }
     }
-    const Eigen::VectorXd straight = problem.straight();
-    seeds.push_back(straight);
+
+    // Blends between the straight leg and each curved seed: where the vehicle's limits forbid
+    // the seed's turns, a milder version of its shape often keeps most of its gain.
+    for (std::size_t k = 1, seeds = finalists.size(); k < seeds; ++k) {
+        if (!std::isfinite(finalists[k].evaluation.travel_time)) continue;
+        for (double f : {0.25, 0.5, 0.75}) {
+            const Eigen::VectorXd blend = straight + f * (finalists[k].x - straight);
+            finalists.push_back({blend, evaluate(blend)});
+        }
+    }
 
     // The best seed leads; then the other seeds, cross-track bulges of the straight leg and
     // jittered copies of the best seed. The FOA draws the rest of its population uniformly.
-    std::vector<Candidate> finalists;
-    for (const auto& x : seeds) finalists.push_back({x, evaluate(x)});
-    out.straight_time = finalists.back().evaluation.travel_time;
     std::stable_sort(finalists.begin(), finalists.end(),
                      [](const Candidate& a, const Candidate& b) { return better(a.evaluation, b.evaluation); });
     std::vector<Eigen::VectorXd> initial;

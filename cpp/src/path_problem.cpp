@@ -129,7 +129,7 @@ Eigen::MatrixX3d LocalPathProblem::control_points(const Eigen::VectorXd& x) cons
 }
 
 Eigen::MatrixX3d LocalPathProblem::sampled(const Eigen::VectorXd& x) const {
-    Eigen::MatrixX3d p = basis_ * control_points(x);
+    Eigen::MatrixX3d p = basis_.lazyProduct(control_points(x));  // small: no blocked GEMM
     // Control points that coincide can make samples repeat; drop them (the path is unchanged).
     const double tiny = 1e-9 * length_;
     const Eigen::Index last = p.rows() - 1;

@@ -54,13 +54,13 @@ def plan_local_path(
         "nlopt:<ALGORITHM>" (see ``auvplan.solver_names()``), at the FOA's evaluation budget.
     seed: the same seed gives the same path.
     options, by name:
-        start_time (s, where a time-varying field is read), control_points (interior, 6),
-        degree (3), samples (per evaluation, 40), along_margin (0.35) and cross_margin (0.6) of
+        start_time (s, where a time-varying field is read), control_points (interior, 8),
+        degree (3), samples (per evaluation, 30), along_margin (0.35) and cross_margin (0.6) of
         the window in leg lengths, depth_margin (m, 0: depth not optimised), map_bounds
         ((x_min, x_max, y_min, y_max[, z_min, z_max])), weight_surge ... weight_current (eq. 7),
         reference_seed (True: a coarse lattice reference path seeds the search), reference_grid_cells,
         reference_stencil_radius, reference_window_margin, reference_relax_sweeps,
-        reference_samples_per_move, polish ("nlopt:LN_BOBYQA", None for none), polish_evaluations,
+        reference_samples_per_move, polish ("nlopt:LN_SBPLX", None for none), polish_evaluations,
         spread_candidates, initial_path ((m,3) array or a LocalPath: warm start), output_samples,
         and the solver's own options (foa: population, iterations, beta0, gamma, alpha0, kappa,
         time_limit, max_evaluations, callback; nlopt: max_evaluations, time_limit, xtol_rel,

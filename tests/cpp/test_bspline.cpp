@@ -71,3 +71,21 @@ TEST(BSpline, RejectsBadInput) {
     EXPECT_THROW(BSpline(wiggle()).evaluate(1.5), std::invalid_argument);
     EXPECT_THROW(BSpline(wiggle()).sample(1), std::invalid_argument);
 }
+
+TEST(BSpline, BasisMatrixReproducesTheCurve) {
+    Eigen::MatrixX3d cp(7, 3);
+    cp << 0, 0, 0, 1, 2, 0, 3, -1, 1, 4, 4, 2, 6, 1, 0, 7, 3, 1, 9, 0, 0;
+    for (int degree : {1, 2, 3, 5}) {
+        const BSpline s(cp, degree);
+        const Eigen::VectorXd u = Eigen::VectorXd::LinSpaced(23, 0.0, 1.0);
+        const Eigen::MatrixXd b = s.basis_matrix(u);
+        ASSERT_EQ(b.rows(), 23);
+        ASSERT_EQ(b.cols(), 7);
+        EXPECT_TRUE((b.array() >= -1e-15).all());
+        for (Eigen::Index r = 0; r < b.rows(); ++r) {
+            EXPECT_NEAR(b.row(r).sum(), 1.0, 1e-14);  // partition of unity
+            EXPECT_LT((b.row(r) * cp - s.evaluate(u(r)).transpose()).norm(), 1e-12) << "degree " << degree;
+        }
+    }
+    EXPECT_THROW(BSpline(cp).basis_matrix(Eigen::VectorXd::Constant(1, 1.5)), std::invalid_argument);
+}

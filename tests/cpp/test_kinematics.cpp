@@ -140,3 +140,50 @@ TEST(Kinematics, RejectsBadInput) {
     o.weight_pitch = -1;
     EXPECT_THROW(evaluate_path(line({0, 0, 0}, {1, 0, 0}, 3), f, v, o), std::invalid_argument);
 }
+
+TEST(Kinematics, PathCostEqualsEvaluatePath) {
+    // The planners' lean evaluation must give evaluate_path's numbers, limits binding or not.
+    const LambVortexField field(Eigen::MatrixX2d::Zero(1, 2), Eigen::VectorXd::Constant(1, 3.0),
+                                Eigen::VectorXd::Constant(1, 12.0));
+    Vehicle tight = Vehicle::paper();
+    tight.speed = 1.0;
+    tight.yaw_rate_max = 0.05;
+    tight.pitch_max = 0.1;
+    tight.crab_angle_max = 0.2;
+    const Vehicle strong = Vehicle::unconstrained(0.3);  // the vortex peaks at 0.41 m/s: some segments unreachable
+    std::uint64_t state = 7;
+    auto next = [&] { state = state * 6364136223846793005ULL + 1442695040888963407ULL; return double(state >> 11) * 0x1.0p-53; };
+    for (int trial = 0; trial < 30; ++trial) {
+        Eigen::MatrixX3d p(25, 3);
+        for (int k = 0; k < p.rows(); ++k)
+            p.row(k) << -6 + 0.5 * k + next(), -3 + 6 * next(), 5 * next();
+        for (const Vehicle& v : {tight, strong, Vehicle::unconstrained(1.0)})
+            for (CostModel model : {CostModel::Physical, CostModel::Paper}) {
+                PathCostOptions o;
+                o.model = model;
+                const PathEvaluation full = evaluate_path(p, field, v, o);
+                const PathCost lean = path_cost(p, field, v, o);
+                EXPECT_EQ(std::isinf(full.travel_time), std::isinf(lean.travel_time));
+                if (std::isfinite(full.travel_time)) {
+                    EXPECT_NEAR(lean.travel_time, full.travel_time, 1e-12 * full.travel_time);
+                }
+                EXPECT_NEAR(lean.cost, full.cost, 1e-10 * full.cost);
+                EXPECT_EQ(lean.feasible, full.feasible);
+                EXPECT_NEAR(lean.violations.yaw_rate, full.violations.yaw_rate, 1e-12);
+                EXPECT_NEAR(lean.violations.pitch, full.violations.pitch, 1e-12);
+                EXPECT_NEAR(lean.violations.crab, full.violations.crab, 1e-12);
+                EXPECT_NEAR(lean.violations.current, full.violations.current, 1e-12);
+                EXPECT_NEAR(lean.violations.surge, full.violations.surge, 1e-12);
+                EXPECT_NEAR(lean.violations.sway, full.violations.sway, 1e-12);
+                // And the states explain the violations.
+                if (std::isfinite(v.yaw_rate_max)) {
+                    EXPECT_NEAR(full.violations.yaw_rate,
+                                std::max(0.0, full.states.yaw_rate.cwiseAbs().maxCoeff() - v.yaw_rate_max), 1e-12);
+                }
+                if (std::isfinite(v.pitch_max)) {
+                    EXPECT_NEAR(full.violations.pitch,
+                                std::max(0.0, full.states.pitch.cwiseAbs().maxCoeff() - v.pitch_max), 1e-12);
+                }
+            }
+    }
+}

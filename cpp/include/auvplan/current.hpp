@@ -121,9 +121,14 @@ public:
     OutOfDomain policy() const { return policy_; }
 
 private:
+    /// The OutOfDomain::Error exception, out of the lookup's hot path.
+    [[noreturn, gnu::cold, gnu::noinline]] void throw_outside(double x, double y, double t) const;
+
     Eigen::VectorXd x_, y_, t_;
     std::vector<Eigen::MatrixXd> u_, v_;
     OutOfDomain policy_;
+    double x_step_ = 0.0, y_step_ = 0.0;  ///< the spacing of an evenly spaced axis, 0 otherwise
+    std::vector<double> uv_;              ///< (t, y, x, {u, v}) contiguous: the lookup's layout
 };
 
 }  // namespace auvplan

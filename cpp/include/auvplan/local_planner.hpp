@@ -54,7 +54,7 @@ struct LocalPathOptions {
     /// The coarse lattice of the seed (its start_time is taken from problem.cost).
     ReferencePlannerOptions reference;
     /// Local solver run from the best point found ("nlopt:<LN_...>"), "" for none.
-    std::string polish = "nlopt:LN_BOBYQA";
+    std::string polish = "nlopt:LN_SBPLX";
     long polish_evaluations = 600;
     /// Cross-track bulges of the straight leg in the initial population (and as many jittered
     /// copies of the best seed).

@@ -27,10 +27,10 @@ struct MapBounds {
 
 struct LocalPathProblemOptions {
     /// Interior control points (the decision variables); the two end points are fixed.
-    int control_points = 6;
+    int control_points = 8;
     int degree = 3;
     /// Spline samples at which each candidate is evaluated (samples - 1 segments).
-    int samples = 40;
+    int samples = 30;
     /// Window along the track: [-along_margin L, (1 + along_margin) L], L the horizontal leg length.
     double along_margin = 0.35;
     /// Window across the track: [-cross_margin L, cross_margin L].

@@ -1,9 +1,11 @@
 #pragma once
-// Argument checks that throw std::invalid_argument with the argument's name and value.
+// Argument checks that throw std::invalid_argument with the argument's name and value. The
+// names are string views so that a passing check costs no allocation (they run in hot loops).
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
 namespace auvplan::detail {
 
@@ -21,21 +23,21 @@ template <typename T>
     throw std::invalid_argument(name + " = " + to_text(value) + ": " + requirement);
 }
 
-inline void require_finite(const std::string& name, double value) {
-    if (!std::isfinite(value)) fail_argument(name, value, "must be finite");
+inline void require_finite(std::string_view name, double value) {
+    if (!std::isfinite(value)) fail_argument(std::string(name), value, "must be finite");
 }
 
-inline void require_positive(const std::string& name, double value) {
-    if (!(value > 0.0) || !std::isfinite(value)) fail_argument(name, value, "must be positive and finite");
+inline void require_positive(std::string_view name, double value) {
+    if (!(value > 0.0) || !std::isfinite(value)) fail_argument(std::string(name), value, "must be positive and finite");
 }
 
 /// A limit: positive, +inf meaning "no limit"; NaN and non-positive values are rejected.
-inline void require_limit(const std::string& name, double value) {
-    if (!(value > 0.0)) fail_argument(name, value, "must be positive (use inf for no limit)");
+inline void require_limit(std::string_view name, double value) {
+    if (!(value > 0.0)) fail_argument(std::string(name), value, "must be positive (use inf for no limit)");
 }
 
-inline void require_non_negative(const std::string& name, double value) {
-    if (!(value >= 0.0) || !std::isfinite(value)) fail_argument(name, value, "must be non-negative and finite");
+inline void require_non_negative(std::string_view name, double value) {
+    if (!(value >= 0.0) || !std::isfinite(value)) fail_argument(std::string(name), value, "must be non-negative and finite");
 }
 
 }  // namespace auvplan::detail

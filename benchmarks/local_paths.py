@@ -1,0 +1,252 @@
+"""Local path planner benchmark: 50 seeded legs in paper-like current fields.
+
+Each leg (1.5-3.5 km) lies in one of five fields of 11 Lamb vortices over 10 km x 10 km whose peak
+current is 70 % of the vehicle speed, sampled on a 100 x 100 grid (the paper's set-up), vehicle
+Vehicle.paper() (5.5 kn, pitch 20 deg, yaw rate 17 deg/s), physical cost model. In one run:
+
+- the reference planner (fine lattice Dijkstra, default options) and the straight leg;
+- the default planner (FOA + coarse reference seed + BOBYQA polish);
+- the paper's FOA alone, and NLopt GN_CRS2_LM, GN_ISRES and LN_BOBYQA at the FOA's evaluation
+  budget, on the same control-point problem;
+- scipy's differential_evolution on the same control-point problem with the cost written in
+  numpy/scipy (what a Python user would otherwise write), at the default planner's budget; and
+  the same DE calling auvplan's LocalPathProblem.evaluate from Python.
+
+Every path is timed on the same 201 arc-length samples with ap.evaluate_path.
+Usage: python benchmarks/local_paths.py [--legs 50] [--out benchmarks/results/local_paths.md]
+"""
+
+from __future__ import annotations
+
+import argparse
+import platform
+import statistics
+import time
+from pathlib import Path
+
+import numpy as np
+import scipy
+from scipy.interpolate import BSpline, RegularGridInterpolator
+from scipy.optimize import differential_evolution
+
+import auvplan as ap
+
+EXTENT = 10000.0
+MAP = (0.0, EXTENT, 0.0, EXTENT, 0.0, 100.0)
+OUTPUT_SAMPLES = 201
+
+
+def paper_field(seed: int, vehicle: ap.Vehicle):
+    """11 Lamb vortices, peak 70 % of V, sampled on a 100 x 100 grid; the grid's axes and values."""
+    lamb = ap.LambVortexField.random(11, [EXTENT, EXTENT], seed, peak_speed_ratio=0.7, vehicle_speed=vehicle.speed)
+    axis = np.linspace(0.0, EXTENT, 100)
+    gx, gy = np.meshgrid(axis, axis)
+    uv = lamb.velocity(np.column_stack([gx.ravel(), gy.ravel()]))
+    u = uv[:, 0].reshape(100, 100)
+    v = uv[:, 1].reshape(100, 100)
+    return ap.GridCurrentField(axis, axis, u, v), axis, u, v
+
+
+def random_leg(rng: np.random.Generator):
+    while True:
+        start = np.array([*rng.uniform(1000.0, 9000.0, 2), rng.uniform(10.0, 90.0)])
+        heading = rng.uniform(0.0, 2.0 * np.pi)
+        length = rng.uniform(1500.0, 3500.0)
+        goal = start + np.array([length * np.cos(heading), length * np.sin(heading), 0.0])
+        goal[2] = rng.uniform(10.0, 90.0)
+        if 500.0 <= goal[0] <= 9500.0 and 500.0 <= goal[1] <= 9500.0:
+            return start, goal
+
+
+class NumpyLegCost:
+    """The control-point problem written with numpy and scipy only: the same decision vector
+    (interior control points, along/cross-track in the leg frame), window, map clipping, samples
+    and physical cost (ground-speed rule, pitch and yaw-rate penalties) as auvplan's."""
+
+    def __init__(self, start, goal, axis, u, v, vehicle, n_interior=6, samples=40, weight=1000.0):
+        self.start, self.goal = np.asarray(start, float), np.asarray(goal, float)
+        h = self.goal[:2] - self.start[:2]
+        self.length = np.linalg.norm(h)
+        self.e1 = h / self.length
+        self.e2 = np.array([-self.e1[1], self.e1[0]])
+        self.n = n_interior
+        self.depth = self.start[2] + (self.goal[2] - self.start[2]) * np.arange(1, n_interior + 1) / (n_interior + 1)
+        degree = 3
+        spans = n_interior + 2 - degree
+        self.knots = np.r_[[0.0] * degree, np.linspace(0.0, 1.0, spans + 1), [1.0] * degree]
+        self.u = np.linspace(0.0, 1.0, samples)
+        self.iu = RegularGridInterpolator((axis, axis), u, bounds_error=False, fill_value=None)
+        self.iv = RegularGridInterpolator((axis, axis), v, bounds_error=False, fill_value=None)
+        self.V = vehicle.speed
+        self.pitch_max, self.yaw_rate_max = vehicle.pitch_max, vehicle.yaw_rate_max
+        self.weight = weight
+        lower = np.tile([-0.35 * self.length, -0.6 * self.length], n_interior)
+        upper = np.tile([1.35 * self.length, 0.6 * self.length], n_interior)
+        self.bounds = list(zip(lower, upper))
+
+    def current(self, xy):
+        pts = xy[:, ::-1]  # the interpolators take (y, x)
+        return np.column_stack([self.iu(pts), self.iv(pts)])
+
+    def ground_speed(self, d, c):
+        cd = (c * d[:, :2]).sum(1)
+        disc = self.V**2 - (c * c).sum(1) + cd * cd
+        return cd + np.sqrt(np.maximum(disc, 0.0)), disc, cd
+
+    def __call__(self, x):
+        x = np.asarray(x, float)
+        cp = np.empty((self.n + 2, 3))
+        cp[0], cp[-1] = self.start, self.goal
+        xy = self.start[:2] + np.outer(x[0::2], self.e1) + np.outer(x[1::2], self.e2)
+        cp[1:-1, 0] = np.clip(xy[:, 0], MAP[0], MAP[1])
+        cp[1:-1, 1] = np.clip(xy[:, 1], MAP[2], MAP[3])
+        cp[1:-1, 2] = np.clip(self.depth, MAP[4], MAP[5])
+        p = BSpline(self.knots, cp, 3)(self.u)
+        seg = np.diff(p, axis=0)
+        dl = np.linalg.norm(seg, axis=1)
+        d = seg / dl[:, None]
+        s, disc, cd = self.ground_speed(d, self.current(0.5 * (p[1:, :2] + p[:-1, :2])))
+        ok = (disc >= 0.0) & (s > 0.0)
+        t = np.concatenate([[0.0], np.cumsum(dl / np.where(ok, s, 0.05 * self.V))])
+        cost = t[-1]
+        if not ok.all():
+            cperp = np.sqrt(np.maximum(0.0, (disc - self.V**2) * -1.0))
+            short = np.where(disc < 0.0, cperp - self.V + np.maximum(0.0, -cd), np.maximum(0.0, -s))
+            cost += self.weight * short[~ok].max()
+        # Heading through the water at the samples, along s d - c with d the mean tangent.
+        tang = np.vstack([d[:1], d[1:] + d[:-1], d[-1:]])
+        tang /= np.linalg.norm(tang, axis=1)[:, None]
+        c = self.current(p[:, :2])
+        st, _, _ = self.ground_speed(tang, c)
+        w = np.where((st > 0.0)[:, None], st[:, None] * tang - np.column_stack([c, np.zeros(len(c))]), self.V * tang)
+        pitch = np.arctan2(-w[:, 2], np.hypot(w[:, 0], w[:, 1]))
+        yaw = np.unwrap(np.arctan2(w[:, 1], w[:, 0]))
+        lo, hi = np.r_[0, np.arange(len(t) - 2), len(t) - 2], np.r_[1, np.arange(2, len(t)), len(t) - 1]
+        rate = (yaw[hi] - yaw[lo]) / (t[hi] - t[lo])
+        cost += self.weight * max(0.0, np.abs(pitch).max() - self.pitch_max)
+        cost += self.weight * max(0.0, np.abs(rate).max() - self.yaw_rate_max)
+        return cost
+
+
+def timed(f):
+    t0 = time.perf_counter()
+    r = f()
+    return r, time.perf_counter() - t0
+
+
+def run(n_legs: int):
+    vehicle = ap.Vehicle.paper()
+    fields = [paper_field(seed, vehicle) for seed in range(5)]
+    rng = np.random.default_rng(2026)
+    legs = [(k % 5, *random_leg(rng)) for k in range(n_legs)]
+    methods = ["default", "foa alone", "nlopt:GN_CRS2_LM", "nlopt:GN_ISRES", "nlopt:LN_BOBYQA",
+               "scipy DE (numpy cost)", "scipy DE (auvplan cost)"]
+    rows = {m: [] for m in methods}
+    reference_rows, agreement = [], []
+    for k, (fi, start, goal) in enumerate(legs):
+        field, axis, u, v = fields[fi]
+        ref, ref_s = timed(lambda: ap.reference_path(start, goal, field, vehicle.speed))
+        straight = ap.straight_leg_time(start, goal, field, vehicle.speed, samples=OUTPUT_SAMPLES - 1)
+        reference_rows.append((ref.travel_time, straight, ref_s))
+        common = dict(map_bounds=MAP)
+        plans = {
+            "default": lambda: ap.plan_local_path(start, goal, field, vehicle, seed=k, **common),
+            "foa alone": lambda: ap.plan_local_path(start, goal, field, vehicle, seed=k, reference_seed=False,
+                                                    polish=None, **common),
+        }
+        for name in ["nlopt:GN_CRS2_LM", "nlopt:GN_ISRES", "nlopt:LN_BOBYQA"]:
+            plans[name] = (lambda n=name: ap.plan_local_path(start, goal, field, vehicle, solver=n, seed=k,
+                                                             reference_seed=False, polish=None, **common))
+        budget = None
+        for name, plan in plans.items():
+            p, sec = timed(plan)
+            rows[name].append((p.travel_time, p.violation, p.evaluations, sec))
+            if name == "default":
+                budget = p.evaluations
+
+        # What a Python user would otherwise write: scipy DE on the same problem, same budget.
+        options = ap.LocalPathProblemOptions()
+        options.map = ap.MapBounds()
+        for attr, value in zip(["x_min", "x_max", "y_min", "y_max", "z_min", "z_max"], MAP):
+            setattr(options.map, attr, value)
+        problem = ap.LocalPathProblem(start, goal, field, vehicle, options)
+        numpy_cost = NumpyLegCost(start, goal, axis, u, v, vehicle)
+        probe = np.random.default_rng(k).uniform(problem.bounds[:, 0], problem.bounds[:, 1], (5, problem.dimension))
+        for x in [problem.straight(), *probe]:
+            agreement.append(abs(numpy_cost(x) / problem.evaluate(x).cost - 1.0))
+        popsize = 15
+        maxiter = max(1, budget // (popsize * problem.dimension) - 1)
+        for name, f in [("scipy DE (numpy cost)", numpy_cost),
+                        ("scipy DE (auvplan cost)", lambda x: problem.evaluate(x).cost)]:
+            de, sec = timed(lambda: differential_evolution(f, problem.bounds, maxiter=maxiter, popsize=popsize, tol=0.0,
+                                                           polish=False, seed=k, x0=problem.straight()))
+            e = ap.evaluate_path(problem.path(de.x, OUTPUT_SAMPLES), field, vehicle)
+            rows[name].append((e.travel_time, sum(e.violations.values()), de.nfev, sec))
+        print(f"leg {k + 1}/{n_legs}: reference {ref.travel_time:.2f} s, default {rows['default'][-1][0]:.2f} s "
+              f"in {rows['default'][-1][3] * 1e3:.0f} ms, DE {rows['scipy DE (numpy cost)'][-1][0]:.2f} s in "
+              f"{rows['scipy DE (numpy cost)'][-1][3]:.2f} s", flush=True)
+    return legs, methods, rows, reference_rows, agreement
+
+
+def table(legs, methods, rows, reference_rows, agreement) -> str:
+    ref = np.array([r[0] for r in reference_rows])
+    straight = np.array([r[1] for r in reference_rows])
+    default_ms = statistics.median(r[3] for r in rows["default"]) * 1e3
+    out = [
+        "# Local path planner: 50 legs in paper-like fields",
+        "",
+        f"Produced by `python benchmarks/local_paths.py` (auvplan {ap.__version__}, numpy {np.__version__}, "
+        f"scipy {scipy.__version__}, Python {platform.python_version()}, {platform.machine()}). "
+        f"{len(legs)} legs of 1.5-3.5 km in five fields of 11 Lamb vortices over 10 km x 10 km, peak current "
+        "70 % of the vehicle speed, sampled on a 100 x 100 grid; `Vehicle.paper()`, physical cost model; "
+        f"every path timed on {OUTPUT_SAMPLES} arc-length samples. Ratios are travel time / reference planner's "
+        "(default options: 160-cell lattice, 48 headings, relaxation); below 1 means faster than the reference.",
+        "",
+        f"Reference planner: median {statistics.median(r[2] for r in reference_rows) * 1e3:.0f} ms per leg. "
+        f"Straight leg / reference: median {np.median(straight / ref):.4f}, worst {np.max(straight / ref):.4f}.",
+        "",
+        "| method | median ms / leg | median ratio | worst ratio | slower than straight | violating | median evaluations |",
+        "|---|---|---|---|---|---|---|",
+    ]
+    for m in methods:
+        t = np.array([r[0] for r in rows[m]])
+        viol = np.array([r[1] for r in rows[m]])
+        evals = [r[2] for r in rows[m]]
+        ms = statistics.median(r[3] for r in rows[m]) * 1e3
+        ratio = t / ref
+        slower = int(np.sum((t > straight * (1 + 1e-9)) & np.isfinite(straight)))
+        out.append(f"| {m} | {ms:.1f} | {np.median(ratio):.4f} | {np.max(ratio):.4f} | {slower} | "
+                   f"{int(np.sum(viol > 0))} | {int(statistics.median(evals))} |")
+    de_ms = statistics.median(r[3] for r in rows["scipy DE (numpy cost)"]) * 1e3
+    de2_ms = statistics.median(r[3] for r in rows["scipy DE (auvplan cost)"]) * 1e3
+    t_default = np.array([r[0] for r in rows["default"]])
+    t_de = np.array([r[0] for r in rows["scipy DE (numpy cost)"]])
+    out += [
+        "",
+        f"Speed: the default planner takes {default_ms:.1f} ms per leg (median); scipy's differential_evolution "
+        f"with the cost in numpy/scipy takes {de_ms:.0f} ms at the same evaluation budget: "
+        f"**{de_ms / default_ms:.0f}x**. With auvplan's C++ cost called from Python, DE takes {de2_ms:.0f} ms "
+        f"({de2_ms / default_ms:.1f}x). The default planner's time is equal or better than DE's on "
+        f"{int(np.sum(t_default <= t_de * (1 + 1e-9)))} of {len(legs)} legs (median DE / default "
+        f"{np.median(t_de / t_default):.4f}).",
+        "",
+        f"The numpy cost agrees with auvplan's LocalPathProblem.evaluate to {max(agreement):.1e} (largest relative "
+        f"difference over {len(agreement)} candidates: the straight leg and five random points per leg).",
+        "",
+    ]
+    return "\n".join(out)
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--legs", type=int, default=50)
+    parser.add_argument("--out", type=Path, default=Path(__file__).parent / "results" / "local_paths.md")
+    args = parser.parse_args()
+    text = table(*run(args.legs))
+    print(text)
+    args.out.parent.mkdir(parents=True, exist_ok=True)
+    args.out.write_text(text)
+
+
+if __name__ == "__main__":
+    main()
