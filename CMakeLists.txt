@@ -108,7 +108,7 @@ if(AUVPLAN_BUILD_EXAMPLES)
 endif()
 
 if(AUVPLAN_BUILD_BENCHMARKS)
-  auvplan_program(auvplan_reference_accuracy benchmarks/reference_accuracy.cpp)
+  auvplan_program(auvplan_zermelo_accuracy benchmarks/zermelo_accuracy.cpp)
 endif()
 
 if(AUVPLAN_BUILD_TESTS)

@@ -10,7 +10,7 @@ VENV ?= .venv
 BUILD ?= build/cpp
 JOBS ?= $(shell nproc)
 DEB_PACKAGES := g++ libeigen3-dev libnlopt-cxx-dev libgtest-dev
-PY_TOOLS := numpy pytest "scikit-build-core>=0.10" "pybind11>=2.12" cmake ninja
+PY_TOOLS := numpy pytest matplotlib "scikit-build-core>=0.10" "pybind11>=2.12" cmake ninja
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
 .PHONY: test deps venv cpp cpp-test python python-test bench clean
@@ -51,6 +51,7 @@ python-test: python
 bench: python
 	$(VENV)/bin/python -m pip install -q ".[bench]"
 	$(VENV)/bin/python benchmarks/optimizers.py
+	$(VENV)/bin/python benchmarks/local_paths.py
 
 clean:
 	rm -rf build $(VENV)

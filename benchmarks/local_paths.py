@@ -63,7 +63,8 @@ class NumpyLegCost:
     (interior control points, along/cross-track in the leg frame), window, map clipping, samples
     and physical cost (ground-speed rule, pitch and yaw-rate penalties) as auvplan's."""
 
-    def __init__(self, start, goal, axis, u, v, vehicle, n_interior=6, samples=40, weight=1000.0):
+    def __init__(self, start, goal, axis, u, v, vehicle, options, weight=1000.0):
+        n_interior, samples = options.control_points, options.samples
         self.start, self.goal = np.asarray(start, float), np.asarray(goal, float)
         h = self.goal[:2] - self.start[:2]
         self.length = np.linalg.norm(h)
@@ -80,8 +81,9 @@ class NumpyLegCost:
         self.V = vehicle.speed
         self.pitch_max, self.yaw_rate_max = vehicle.pitch_max, vehicle.yaw_rate_max
         self.weight = weight
-        lower = np.tile([-0.35 * self.length, -0.6 * self.length], n_interior)
-        upper = np.tile([1.35 * self.length, 0.6 * self.length], n_interior)
+        along, cross = options.along_margin, options.cross_margin
+        lower = np.tile([-along * self.length, -cross * self.length], n_interior)
+        upper = np.tile([(1 + along) * self.length, cross * self.length], n_interior)
         self.bounds = list(zip(lower, upper))
 
     def current(self, xy):
@@ -170,7 +172,7 @@ def run(n_legs: int):
         for attr, value in zip(["x_min", "x_max", "y_min", "y_max", "z_min", "z_max"], MAP):
             setattr(options.map, attr, value)
         problem = ap.LocalPathProblem(start, goal, field, vehicle, options)
-        numpy_cost = NumpyLegCost(start, goal, axis, u, v, vehicle)
+        numpy_cost = NumpyLegCost(start, goal, axis, u, v, vehicle, options)
         probe = np.random.default_rng(k).uniform(problem.bounds[:, 0], problem.bounds[:, 1], (5, problem.dimension))
         for x in [problem.straight(), *probe]:
             agreement.append(abs(numpy_cost(x) / problem.evaluate(x).cost - 1.0))

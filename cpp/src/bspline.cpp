@@ -152,7 +152,7 @@ Eigen::MatrixX3d BSpline::sample_arc_length(int m) const {
     // A table of arc length against parameter, then Newton on s(u) = target from the table's
     // linear estimate; |C'(u)| is ds/du.
     const BSpline d = derivative_spline();
-    const int table_size = 32 * static_cast<int>(control_.rows()) + 1;
+    const int table_size = 8 * static_cast<int>(control_.rows()) + 1;  // Newton refines between entries
     std::vector<double> us(static_cast<std::size_t>(table_size)), ss(static_cast<std::size_t>(table_size));
     us[0] = 0.0;
     ss[0] = 0.0;

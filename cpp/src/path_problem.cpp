@@ -100,7 +100,16 @@ LocalPathProblem::LocalPathProblem(const Eigen::Vector3d& start, const Eigen::Ve
         if (!(upper_(k) > lower_(k))) upper_(k) = lower_(k) + 1e-9 * length_;
 
     const BSpline shape(Eigen::MatrixX3d::Zero(n + 2, 3), options_.degree);
-    basis_ = shape.basis_matrix(Eigen::VectorXd::LinSpaced(options_.samples, 0.0, 1.0));
+    const Eigen::MatrixXd basis = shape.basis_matrix(Eigen::VectorXd::LinSpaced(options_.samples, 0.0, 1.0));
+    const int width = options_.degree + 1;
+    weights_.resize(basis.rows(), width);
+    for (Eigen::Index k = 0; k < basis.rows(); ++k) {
+        Eigen::Index first = 0;
+        while (first < basis.cols() && basis(k, first) == 0.0) ++first;
+        first = std::min<Eigen::Index>(first, basis.cols() - width);
+        first_.push_back(first);
+        weights_.row(k) = basis.row(k).segment(first, width);
+    }
 }
 
 int LocalPathProblem::dimension() const { return options_.control_points * coordinates(); }
@@ -129,7 +138,10 @@ Eigen::MatrixX3d LocalPathProblem::control_points(const Eigen::VectorXd& x) cons
 }
 
 Eigen::MatrixX3d LocalPathProblem::sampled(const Eigen::VectorXd& x) const {
-    Eigen::MatrixX3d p = basis_.lazyProduct(control_points(x));  // small: no blocked GEMM
+    const Eigen::MatrixX3d cp = control_points(x);
+    Eigen::MatrixX3d p(weights_.rows(), 3);
+    for (Eigen::Index k = 0; k < p.rows(); ++k)
+        p.row(k) = weights_.row(k) * cp.middleRows(first_[static_cast<std::size_t>(k)], weights_.cols());
     // Control points that coincide can make samples repeat; drop them (the path is unchanged).
     const double tiny = 1e-9 * length_;
     const Eigen::Index last = p.rows() - 1;

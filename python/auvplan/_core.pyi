@@ -125,13 +125,26 @@ class PathStates:
     water_velocity: FloatArray
     current: FloatArray
 
-class PathEvaluation:
+class PathCost:
     travel_time: float
     length: float
     cost: float
     feasible: bool
-    states: PathStates
     violations: dict[str, float]
+
+class PathEvaluation(PathCost):
+    states: PathStates
+
+class PathCostOptions:
+    cost_model: str
+    start_time: float
+    weight_surge: float
+    weight_sway: float
+    weight_pitch: float
+    weight_yaw_rate: float
+    weight_crab: float
+    weight_current: float
+    def __init__(self) -> None: ...
 
 def evaluate_path(
     points: ArrayLike,
@@ -158,6 +171,15 @@ class ReferencePath:
     travel_time: float
     lattice_nodes: int
 
+class ReferencePlannerOptions:
+    grid_cells: int
+    stencil_radius: int
+    window_margin: float
+    start_time: float
+    samples_per_move: int
+    relax_sweeps: int
+    def __init__(self) -> None: ...
+
 def reference_path(
     start: ArrayLike,
     goal: ArrayLike,
@@ -182,6 +204,7 @@ class IterationLog:
     median: FloatArray
     q75: FloatArray
     worst: FloatArray
+    best_x: FloatArray
     def __len__(self) -> int: ...
 
 class OptimizeResult:
@@ -231,3 +254,107 @@ def solver_names() -> list[str]: ...
 def nlopt_algorithms() -> list[str]: ...
 def test_function_names() -> list[str]: ...
 def _minimize(objective: object, bounds: ArrayLike, solver: str, settings: SolverSettings) -> OptimizeResult: ...
+
+class MapBounds:
+    x_min: float
+    x_max: float
+    y_min: float
+    y_max: float
+    z_min: float
+    z_max: float
+    def __init__(self) -> None: ...
+
+class LocalPathProblemOptions:
+    control_points: int
+    degree: int
+    samples: int
+    along_margin: float
+    cross_margin: float
+    depth_margin: float
+    map: MapBounds
+    cost: PathCostOptions
+    def __init__(self) -> None: ...
+
+class LocalPathProblem:
+    dimension: int
+    bounds: FloatArray
+    leg_length: float
+    def __init__(
+        self, start: ArrayLike, goal: ArrayLike, field: CurrentField, vehicle: Vehicle,
+        options: LocalPathProblemOptions = ...,
+    ) -> None: ...
+    def evaluate(self, x: ArrayLike) -> PathCost: ...
+    def control_points(self, x: ArrayLike) -> FloatArray: ...
+    def path(self, x: ArrayLike, m: int = 201) -> FloatArray: ...
+    def straight(self) -> FloatArray: ...
+    def fit(self, polyline: ArrayLike) -> FloatArray: ...
+
+class LocalPathOptions:
+    solver: str
+    settings: SolverSettings
+    problem: LocalPathProblemOptions
+    reference_seed: bool
+    reference: ReferencePlannerOptions
+    polish: str
+    polish_evaluations: int
+    spread_candidates: int
+    initial_path: FloatArray
+    output_samples: int
+    def __init__(self) -> None: ...
+
+class LocalPathLog:
+    iteration: npt.NDArray[np.int32]
+    evaluations: npt.NDArray[np.int64]
+    best: FloatArray
+    mean: FloatArray
+    q25: FloatArray
+    median: FloatArray
+    q75: FloatArray
+    worst: FloatArray
+    travel_time: FloatArray
+    violations: dict[str, FloatArray]
+    def __len__(self) -> int: ...
+
+class LocalPath:
+    status: str
+    message: str
+    points: FloatArray
+    control_points: FloatArray
+    x: FloatArray
+    travel_time: float
+    cost: float
+    length: float
+    violations: dict[str, float]
+    violation: float
+    feasible: bool
+    states: PathStates
+    straight_time: float
+    reference_time: float
+    solver: str
+    solver_status: str
+    evaluations: int
+    seed: int
+    wall_time: float
+    log: LocalPathLog
+
+def _plan_local_path(
+    start: ArrayLike, goal: ArrayLike, field: CurrentField, vehicle: Vehicle, options: LocalPathOptions
+) -> LocalPath: ...
+
+class LinearShearField(CurrentField):
+    rate: float
+    def __init__(self, rate: float) -> None: ...
+
+class BrysonHoField(CurrentField):
+    def __init__(self) -> None: ...
+
+class ZermeloCase:
+    name: str
+    start: FloatArray
+    goal: FloatArray
+    field: CurrentField
+    speed: float
+    optimum: float
+    trap: float
+
+def zermelo_cases() -> list[ZermeloCase]: ...

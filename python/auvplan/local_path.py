@@ -55,7 +55,7 @@ def plan_local_path(
     seed: the same seed gives the same path.
     options, by name:
         start_time (s, where a time-varying field is read), control_points (interior, 8),
-        degree (3), samples (per evaluation, 30), along_margin (0.35) and cross_margin (0.6) of
+        degree (3), samples (per evaluation, 24), along_margin (0.35) and cross_margin (0.6) of
         the window in leg lengths, depth_margin (m, 0: depth not optimised), map_bounds
         ((x_min, x_max, y_min, y_max[, z_min, z_max])), weight_surge ... weight_current (eq. 7),
         reference_seed (True: a coarse lattice reference path seeds the search), reference_grid_cells,

@@ -30,6 +30,17 @@ def test_all_is_complete():
         assert hasattr(ap, name), name
 
 
+def test_stubs_cover_every_public_core_name():
+    import re
+
+    stubs = (resources.files("auvplan") / "_core.pyi").read_text()
+    declared = set(re.findall(r"^(?:class|def) (\w+)", stubs, flags=re.M))
+    for name in ap.__all__:
+        obj = getattr(ap, name)
+        if getattr(obj, "__module__", "") == "auvplan._core" and name != "__version__":
+            assert name in declared, f"{name} is missing from _core.pyi"
+
+
 def test_bad_inputs_never_crash_the_interpreter():
     # A battery of bad calls in a fresh interpreter: each must raise a Python exception.
     code = r'''
@@ -46,6 +57,11 @@ bad = [
     lambda: ap.minimize("sphere", [[0, 1]], iterations=-1),
     lambda: ap.LambVortexField(np.zeros((0, 2)), [], []).velocity(np.zeros((0, 2))),
     lambda: ap.LambVortexField.random(2**40),
+    lambda: ap.plan_local_path([0, 0, 0], [1, 0, 0], None, ap.Vehicle()),
+    lambda: ap.plan_local_path([0, 0, 0], [np.inf, 0, 0], ap.UniformCurrentField(0, 0), ap.Vehicle()),
+    lambda: ap.plan_local_path([0, 0, 0], [1, 0, 0], ap.UniformCurrentField(0, 0), ap.Vehicle(), initial_path=np.zeros((3, 3))),
+    lambda: ap.LocalPathProblem([0, 0, 0], [1, 0, 0], ap.UniformCurrentField(0, 0), ap.Vehicle()).evaluate([1.0]),
+    lambda: ap.LocalPathProblem([0, 0, 0], [1, 0, 0], ap.UniformCurrentField(0, 0), ap.Vehicle()).fit(np.zeros((1, 3))),
 ]
 for f in bad:
     try:

@@ -3,6 +3,7 @@
 // control points of a clamped B-spline from the leg's start to its goal, in a leg-aligned frame,
 // inside an operating window that scales with the leg's length; the cost is C_℘.
 #include <limits>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -30,7 +31,7 @@ struct LocalPathProblemOptions {
     int control_points = 8;
     int degree = 3;
     /// Spline samples at which each candidate is evaluated (samples - 1 segments).
-    int samples = 30;
+    int samples = 24;
     /// Window along the track: [-along_margin L, (1 + along_margin) L], L the horizontal leg length.
     double along_margin = 0.35;
     /// Window across the track: [-cross_margin L, cross_margin L].
@@ -93,7 +94,10 @@ private:
     Eigen::Vector2d along_dir_, cross_dir_;
     double length_ = 0.0;  ///< the window's scale: horizontal length, or 3D length for a vertical leg
     Eigen::VectorXd lower_, upper_;
-    Eigen::MatrixXd basis_;  ///< (samples, interior + 2)
+    // The fixed sampling: sample k is Σ_j weight(k, j) · control point (first[k] + j), the
+    // degree + 1 basis functions that do not vanish there.
+    std::vector<Eigen::Index> first_;
+    Eigen::MatrixXd weights_;  ///< (samples, degree + 1)
 };
 
 }  // namespace auvplan

@@ -1,0 +1,160 @@
+"""Figures of the paper, drawn from results (needs matplotlib: ``pip install auvplan[plots]``).
+
+Each function returns the matplotlib Figure; ``save="file.png"`` also writes it. Nothing here
+re-runs a planner: the figures read the paths and logs they are given.
+"""
+
+from __future__ import annotations
+
+from typing import Any, Iterable, Optional, Sequence, Tuple
+
+import numpy as np
+
+from . import _core
+
+
+def _pyplot():
+    try:
+        import matplotlib.pyplot as plt
+    except ImportError as e:  # pragma: no cover - depends on the environment
+        raise ImportError("auvplan.plots needs matplotlib: pip install 'auvplan[plots]'") from e
+    return plt
+
+
+def _points(path: Any, name: str) -> np.ndarray:
+    """(m, 2|3) points of a LocalPath, a ReferencePath or an array."""
+    p = getattr(path, "points", path)
+    arr = np.asarray(p, dtype=float)
+    if arr.ndim != 2 or arr.shape[1] not in (2, 3) or arr.shape[0] < 2:
+        raise ValueError(f"{name}: must be a path or an (m, 2|3) array with m >= 2, got shape {arr.shape}")
+    return arr
+
+
+def _finish(fig, save: Optional[str]):
+    if save is not None:
+        fig.savefig(save, dpi=150, bbox_inches="tight")
+    return fig
+
+
+def plot_field(
+    field: "_core.CurrentField",
+    paths: Iterable[Any] = (),
+    *,
+    extent: Optional[Tuple[float, float, float, float]] = None,
+    t: float = 0.0,
+    kind: str = "quiver",
+    resolution: int = 25,
+    labels: Optional[Sequence[str]] = None,
+    ax: Any = None,
+    save: Optional[str] = None,
+):
+    """The current field (arrows or streamlines, coloured by speed) with legs over it (Fig. 2).
+
+    paths: LocalPaths, ReferencePaths or (m, 2|3) arrays. extent: (x_min, x_max, y_min, y_max) in
+    m; by default a grid field's own extent, else the paths' box with a margin. t: the time at
+    which the field is drawn. kind: "quiver" or "streamplot".
+    """
+    if kind not in ("quiver", "streamplot"):
+        raise ValueError(f"kind = {kind!r}: must be 'quiver' or 'streamplot'")
+    if isinstance(resolution, bool) or not isinstance(resolution, (int, np.integer)) or resolution < 2:
+        raise ValueError(f"resolution = {resolution!r}: must be an integer >= 2")
+    tracks = [_points(p, f"paths[{i}]") for i, p in enumerate(paths)]
+    if labels is not None and len(labels) != len(tracks):
+        raise ValueError(f"labels: {len(labels)} given for {len(tracks)} paths")
+    if extent is None:
+        if isinstance(field, _core.GridCurrentField):
+            extent = (field.x[0], field.x[-1], field.y[0], field.y[-1])
+        elif tracks:
+            allp = np.vstack([p[:, :2] for p in tracks])
+            lo, hi = allp.min(0), allp.max(0)
+            pad = 0.15 * max(hi[0] - lo[0], hi[1] - lo[1], 1e-9)
+            extent = (lo[0] - pad, hi[0] + pad, lo[1] - pad, hi[1] + pad)
+        else:
+            raise ValueError("extent: needed when the field is not a grid and no paths are given")
+    x0, x1, y0, y1 = (float(v) for v in extent)
+    if not (x1 > x0 and y1 > y0):
+        raise ValueError(f"extent = {extent!r}: needs x_min < x_max and y_min < y_max")
+
+    plt = _pyplot()
+    fig = ax.figure if ax is not None else plt.subplots(figsize=(7, 6))[0]
+    ax = ax if ax is not None else fig.axes[0]
+    xs, ys = np.linspace(x0, x1, resolution), np.linspace(y0, y1, resolution)
+    gx, gy = np.meshgrid(xs, ys)
+    uv = field.velocity(np.column_stack([gx.ravel(), gy.ravel()]), t=t)
+    u, v = uv[:, 0].reshape(gx.shape), uv[:, 1].reshape(gx.shape)
+    speed = np.hypot(u, v)
+    if kind == "quiver":
+        q = ax.quiver(gx, gy, u, v, speed, cmap="viridis", angles="xy")
+        fig.colorbar(q, ax=ax, label="current speed (m/s)")
+    else:
+        s = ax.streamplot(xs, ys, u, v, color=speed, cmap="viridis", density=1.2)
+        fig.colorbar(s.lines, ax=ax, label="current speed (m/s)")
+    for i, p in enumerate(tracks):
+        label = labels[i] if labels is not None else None
+        line = ax.plot(p[:, 0], p[:, 1], lw=2, label=label)[0]
+        ax.plot(p[0, 0], p[0, 1], "o", color=line.get_color())
+        ax.plot(p[-1, 0], p[-1, 1], "s", color=line.get_color())
+    ax.set_xlim(x0, x1)
+    ax.set_ylim(y0, y1)
+    ax.set_aspect("equal")
+    ax.set_xlabel("x east (m)")
+    ax.set_ylabel("y north (m)")
+    ax.set_title("Current field and local paths")
+    if labels is not None:
+        ax.legend(loc="best")
+    return _finish(fig, save)
+
+
+# The paper's Fig. 3b shows v_x, v_y, θ and ψ; the physical model adds the crab angle and the
+# current shortfall, drawn only when they are non-zero somewhere.
+_VIOLATIONS = [
+    ("surge", r"$v_x$ (m/s)"),
+    ("sway", r"$v_y$ (m/s)"),
+    ("pitch", r"$\theta$ (rad)"),
+    ("yaw_rate", r"$\dot\psi$ (rad/s)"),
+    ("crab", "crab angle (rad)"),
+    ("current", "current shortfall (m/s)"),
+]
+
+
+def plot_convergence(path: Any, *, save: Optional[str] = None):
+    """The search of one leg (Fig. 3): (a) the population's cost over the iterations (best,
+    median, interquartile band, worst); (b) each constraint's violation by the best path.
+
+    path: a LocalPath (or its .log).
+    """
+    log = getattr(path, "log", path)
+    if not isinstance(log, _core.LocalPathLog):
+        raise ValueError(f"path = {path!r}: must be a LocalPath or a LocalPathLog")
+    if len(log) == 0:
+        raise ValueError("path: its log is empty (nothing to plot)")
+    plt = _pyplot()
+    fig, (a, b) = plt.subplots(1, 2, figsize=(12, 4.5))
+    it = log.iteration
+    a.fill_between(it, log.q25, log.q75, alpha=0.3, label="population 25-75 %")
+    a.plot(it, log.median, label="population median")
+    a.plot(it, log.worst, lw=0.8, alpha=0.7, label="population worst")
+    a.plot(it, log.best, lw=2, color="k", label="best")
+    finite = np.concatenate([log.best, log.q75])
+    finite = finite[np.isfinite(finite)]
+    if finite.size and finite.max() / max(finite.min(), 1e-300) > 20:
+        a.set_yscale("log")
+    a.set_xlabel("iteration")
+    a.set_ylabel(r"cost $C_\wp$ (s)")
+    a.set_title("(a) population cost")
+    a.legend(loc="best")
+    violations = log.violations
+    drawn = 0
+    for key, label in _VIOLATIONS:
+        series = violations[key]
+        if key in ("crab", "current") and not np.any(series > 0):
+            continue
+        b.plot(it, series, label=label)
+        drawn += 1
+    b.set_xlabel("iteration")
+    b.set_ylabel("violation of the best path")
+    b.set_title("(b) constraint violations")
+    if drawn:
+        b.legend(loc="best")
+    fig.tight_layout()
+    return _finish(fig, save)
