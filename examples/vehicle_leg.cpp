@@ -1,5 +1,5 @@
-// A vehicle-software style use of auvplan: build the paper's current field, shape one leg as a
-// B-spline, evaluate it against the vehicle limits, and compare with the straight leg.
+// A vehicle-software style use of auvplan: build the paper's current field, plan one leg as a
+// B-spline through it under the vehicle limits, and compare with the straight leg.
 #include <auvplan/auvplan.hpp>
 
 #include <cstdio>
@@ -11,14 +11,15 @@ int main() {
     currents.seed = 7;
     const LambVortexField field = LambVortexField::random(currents);
 
-    Eigen::MatrixX3d control(5, 3);
-    control << 1000, 1000, 20,  2500, 1800, 30,  4000, 2600, 40,  5500, 3200, 45,  7000, 4000, 50;
-    const BSpline leg(control);
-    const PathEvaluation eval = evaluate_path(leg.sample_arc_length(200), field, vehicle);
-    const double straight = straight_leg_time(control.row(0).transpose(), control.row(4).transpose(), field,
-                                              vehicle.speed);
-    std::printf("leg length %.1f m, travel time %.1f s (straight line %.1f s), cost %.1f, feasible %s\n",
-                eval.length, eval.travel_time, straight, eval.cost, eval.feasible ? "yes" : "no");
+    const Eigen::Vector3d from(1000, 1000, 20), to(3500, 2800, 50);
+    LocalPathOptions options;
+    options.problem.map.x_min = options.problem.map.y_min = 0.0;  // stay in the 10 km x 10 km area
+    options.problem.map.x_max = options.problem.map.y_max = 10000.0;
+    const LocalPathPlanner planner(options);
+    const LocalPath leg = planner.plan(from, to, field, vehicle);
+    std::printf("leg %s: length %.1f m, travel time %.1f s (straight line %.1f s), %ld evaluations, %.1f ms\n",
+                to_string(leg.status).c_str(), leg.length, leg.travel_time, leg.straight_time, leg.evaluations,
+                1e3 * leg.wall_time);
 
     SolverSettings settings;
     settings.set_seed(1);
@@ -26,5 +27,5 @@ int main() {
     const Result r = make_optimizer("foa", settings)->solve(sphere);
     std::printf("foa on 5-D sphere: cost %.3g after %ld evaluations (%s)\n", r.cost, r.evaluations,
                 to_string(r.status).c_str());
-    return eval.length > 0.0 && r.cost < 1e-3 ? 0 : 1;
+    return leg.feasible && leg.travel_time <= leg.straight_time && r.cost < 1e-3 ? 0 : 1;
 }
