@@ -43,6 +43,8 @@ add_library(auvplan
   cpp/src/optimizer.cpp
   cpp/src/path_problem.cpp
   cpp/src/reference_planner.cpp
+  cpp/src/route_planner.cpp
+  cpp/src/route_search.cpp
   cpp/src/solvers.cpp
   cpp/src/test_functions.cpp
   cpp/src/vehicle.cpp

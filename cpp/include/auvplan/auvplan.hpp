@@ -11,6 +11,7 @@
 #include "auvplan/optimizer.hpp"
 #include "auvplan/path_problem.hpp"
 #include "auvplan/reference_planner.hpp"
+#include "auvplan/route_planner.hpp"
 #include "auvplan/solvers.hpp"
 #include "auvplan/test_functions.hpp"
 #include "auvplan/units.hpp"

@@ -1,0 +1,115 @@
+#pragma once
+// The route planner (paper section 2, eq. 1-3 and 8; Fig. 1 left column): which nodes of the
+// operating graph to visit between a start and a target node within the battery time. Seen
+// from operations research it is an orienteering problem with distinct (or equal) start and end
+// on a sparse graph. Routes are walks on the graph that never use an edge twice.
+#include <cstdint>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "auvplan/current.hpp"
+#include "auvplan/graph.hpp"
+#include "auvplan/kinematics.hpp"
+#include "auvplan/optimizer.hpp"
+#include "auvplan/solvers.hpp"
+#include "auvplan/vehicle.hpp"
+
+namespace auvplan {
+
+/// What a route optimises.
+enum class RouteObjective {
+    Score,    ///< maximise the collected node scores; ties go to the shorter time
+    TimeFit,  ///< eq. 8: T_R as close to the budget as possible from below; ties go to the higher score
+};
+RouteObjective route_objective_from_string(const std::string& name);
+std::string to_string(RouteObjective objective);
+
+/// The paper's route cost (eq. 8) as written: C_R = |T_R - T_τ| · max(0, T_R / T_τ).
+double route_time_fit_cost(double route_time, double battery_time);
+
+/// Expected time of every edge in both directions, (m, 2): column 0 is edges(k,0) -> edges(k,1).
+/// paper: l_ij / V + δ_ij; physical: the straight leg's time through the field (t_ij != t_ji,
+/// inf where the current beats the vehicle) + δ_ij. delays (m) may be empty (no delay).
+Eigen::MatrixX2d expected_edge_times(const OperatingGraph& graph, const Vehicle& vehicle, CostModel model,
+                                     const CurrentField* field = nullptr, const Eigen::VectorXd& delays = {});
+
+/// One planning request: from any node with a remaining budget, for the supervisor's re-plans too.
+struct RouteRequest {
+    int start = 0;
+    int target = 0;
+    double budget = 0.0;                     ///< T_τ or the remaining time T_r (s)
+    Eigen::MatrixX2d edge_times;             ///< (m, 2) directed expected times t_ij (s)
+    std::vector<int> removed_edges;          ///< edge indices that may not be used (already flown)
+    std::vector<int> collected;              ///< nodes whose scores were already collected
+    void validate(const OperatingGraph& graph) const;
+};
+
+struct RoutePlannerOptions {
+    /// "foa+ls" (default: FOA whose decoded routes are improved by local search), "foa" (the
+    /// paper's: priority vectors decoded, nothing more) or any "nlopt:<ALGORITHM>" over the same
+    /// priority vectors.
+    std::string solver = "foa+ls";
+    RouteObjective objective = RouteObjective::Score;
+    /// Solver options (population, iterations, time limit, seed). The constructor sets the FOA to
+    /// population 20 and 60 iterations, and gives NLopt the same evaluation budget.
+    SolverSettings settings;
+    /// "foa+ls": FOA generations (each decoded route improved by local search; it replaces
+    /// settings.foa.iterations, which is the plain FOA's), local search passes per decoded route,
+    /// and the iterated local search that follows: kicks (one to 15 % of the stops removed, then
+    /// a full local search) shared by the chain from the FOA's best and `restarts` chains from
+    /// random routes.
+    int memetic_iterations = 10;
+    int local_search_rounds = 2;
+    int kicks = 400;
+    /// Further iterated-local-search chains from random routes, sharing the kicks ("foa+ls").
+    int restarts = 2;
+    RoutePlannerOptions();
+    void validate() const;
+};
+
+enum class RouteStatus {
+    Feasible,    ///< a valid route within the budget
+    Infeasible,  ///< even the fastest start -> target path exceeds the budget (or there is none)
+};
+std::string to_string(RouteStatus status);
+
+struct Route {
+    RouteStatus status = RouteStatus::Infeasible;
+    std::string message;                 ///< why, when infeasible
+    std::vector<int> nodes;              ///< the walk, start first, target last; empty when infeasible
+    std::vector<double> expected_leg_times;  ///< t_ij of each leg (nodes.size() - 1)
+    double time = 0.0;                   ///< T_R = Σ t_ij (s)
+    double score = 0.0;                  ///< the scores of the distinct nodes visited, collected ones excluded
+    double budget = 0.0;
+    double cost = 0.0;                   ///< the objective's cost: -score (score), eq. 8's C_R (time_fit)
+    double shortest_time = 0.0;          ///< the fastest start -> target time (s; inf: unreachable)
+    std::string solver;
+    Status solver_status = Status::Failure;
+    long evaluations = 0;                ///< routes decoded
+    std::uint64_t seed = 0;
+    double wall_time = 0.0;              ///< s
+    IterationLog log;
+};
+
+class RoutePlanner {
+public:
+    explicit RoutePlanner(RoutePlannerOptions options = {});
+    Route plan(const OperatingGraph& graph, const RouteRequest& request) const;
+    const RoutePlannerOptions& options() const { return options_; }
+
+private:
+    RoutePlannerOptions options_;
+};
+
+/// RoutePlanner(options).plan(graph, request).
+Route plan_route(const OperatingGraph& graph, const RouteRequest& request, const RoutePlannerOptions& options = {});
+
+/// Checks a route against a request: starts at start, ends at target, consecutive nodes joined
+/// by edges that are not removed, no edge twice, time within the budget (1e-9 relative). Returns
+/// "" when valid, else why not.
+std::string check_route(const OperatingGraph& graph, const RouteRequest& request, const std::vector<int>& nodes);
+
+}  // namespace auvplan

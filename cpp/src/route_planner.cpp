@@ -1,0 +1,215 @@
+#include "auvplan/route_planner.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "auvplan/detail/check.hpp"
+#include "auvplan/detail/random.hpp"
+#include "route_search.hpp"
+
+namespace auvplan {
+
+namespace {
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+/// Priority vectors over the nodes a route can reach, decoded into walks (and improved by local
+/// search for "foa+ls"). Keeps the best walk it has seen.
+class RouteProblem final : public Problem {
+public:
+    RouteProblem(const detail::RouteContext& context, int local_search_rounds)
+        : context_(context), rounds_(local_search_rounds) {}
+    int dimension() const override { return static_cast<int>(context_.reachable().size()); }
+    Eigen::VectorXd lower_bounds() const override { return Eigen::VectorXd::Zero(dimension()); }
+    Eigen::VectorXd upper_bounds() const override { return Eigen::VectorXd::Ones(dimension()); }
+    Evaluation evaluate(const Eigen::VectorXd& x) const override {
+        detail::Walk w = context_.decode(x);
+        if (rounds_ != 0) context_.improve(w, rounds_);
+        if (!has_best_ || context_.better(w, best_)) {
+            best_ = w;
+            has_best_ = true;
+        }
+        return context_.cost(w);
+    }
+    const detail::Walk& best() const { return best_; }
+
+private:
+    const detail::RouteContext& context_;
+    int rounds_;
+    mutable detail::Walk best_;
+    mutable bool has_best_ = false;
+};
+}  // namespace
+
+RouteObjective route_objective_from_string(const std::string& name) {
+    if (name == "score") return RouteObjective::Score;
+    if (name == "time_fit") return RouteObjective::TimeFit;
+    detail::fail_argument("objective", "'" + name + "'", "unknown objective; known: 'score', 'time_fit'");
+}
+
+std::string to_string(RouteObjective objective) { return objective == RouteObjective::Score ? "score" : "time_fit"; }
+
+std::string to_string(RouteStatus status) { return status == RouteStatus::Feasible ? "feasible" : "infeasible"; }
+
+double route_time_fit_cost(double route_time, double battery_time) {
+    detail::require_positive("battery_time", battery_time);
+    return std::abs(route_time - battery_time) * std::max(0.0, route_time / battery_time);
+}
+
+Eigen::MatrixX2d expected_edge_times(const OperatingGraph& graph, const Vehicle& vehicle, CostModel model,
+                                     const CurrentField* field, const Eigen::VectorXd& delays) {
+    vehicle.validate();
+    const int m = graph.n_edges();
+    if (delays.size() != 0 && delays.size() != m)
+        detail::fail_argument("delays.size", delays.size(), "must be 0 or the number of edges (" + std::to_string(m) + ")");
+    for (Eigen::Index k = 0; k < delays.size(); ++k)
+        if (!(delays(k) >= 0.0) || !std::isfinite(delays(k)))
+            detail::fail_argument("delays[" + std::to_string(k) + "]", delays(k), "must be non-negative and finite");
+    if (model == CostModel::Physical && field == nullptr)
+        detail::fail_argument("field", "None", "the physical model needs a current field");
+    Eigen::MatrixX2d times(m, 2);
+    for (int k = 0; k < m; ++k) {
+        const Eigen::Vector3d a = graph.position(graph.edges()(k, 0)), b = graph.position(graph.edges()(k, 1));
+        const double delay = delays.size() ? delays(k) : 0.0;
+        if (model == CostModel::Paper) {
+            times(k, 0) = times(k, 1) = (b - a).norm() / vehicle.speed + delay;
+        } else {
+            const int samples = std::max(8, static_cast<int>(std::ceil((b - a).norm() / 100.0)));  // every 100 m
+            times(k, 0) = straight_leg_time(a, b, *field, vehicle.speed, 0.0, samples) + delay;
+            times(k, 1) = straight_leg_time(b, a, *field, vehicle.speed, 0.0, samples) + delay;
+        }
+    }
+    return times;
+}
+
+void RouteRequest::validate(const OperatingGraph& graph) const {
+    const int n = graph.n_nodes(), m = graph.n_edges();
+    if (start < 0 || start >= n) detail::fail_argument("start", start, "unknown node (the graph has " + std::to_string(n) + ")");
+    if (target < 0 || target >= n)
+        detail::fail_argument("target", target, "unknown node (the graph has " + std::to_string(n) + ")");
+    if (!(budget >= 0.0) || !std::isfinite(budget)) detail::fail_argument("budget", budget, "must be non-negative and finite");
+    if (edge_times.rows() != m)
+        detail::fail_argument("edge_times.shape[0]", edge_times.rows(), "must be the number of edges (" + std::to_string(m) + ")");
+    for (int k = 0; k < m; ++k)
+        for (int c = 0; c < 2; ++c)
+            if (std::isnan(edge_times(k, c)) || edge_times(k, c) < 0.0)
+                detail::fail_argument("edge_times[" + std::to_string(k) + "][" + std::to_string(c) + "]", edge_times(k, c),
+                                      "must be non-negative (inf: the direction cannot be flown)");
+    for (int e : removed_edges)
+        if (e < 0 || e >= m) detail::fail_argument("removed_edges", e, "unknown edge (the graph has " + std::to_string(m) + ")");
+    for (int c : collected)
+        if (c < 0 || c >= n) detail::fail_argument("collected", c, "unknown node (the graph has " + std::to_string(n) + ")");
+}
+
+RoutePlannerOptions::RoutePlannerOptions() {
+    settings.foa.population = 20;
+    settings.foa.iterations = 60;
+    settings.nlopt.max_evaluations = static_cast<long>(settings.foa.population) * (settings.foa.iterations + 1);
+}
+
+void RoutePlannerOptions::validate() const {
+    if (solver != "foa+ls") make_optimizer(solver, settings);  // checks the name and the settings it uses
+    else make_optimizer("foa", settings);
+    if (local_search_rounds < 0)
+        detail::fail_argument("local_search_rounds", local_search_rounds, "must be non-negative");
+    if (kicks < 0) detail::fail_argument("kicks", kicks, "must be non-negative");
+    if (memetic_iterations < 0)
+        detail::fail_argument("memetic_iterations", memetic_iterations, "must be non-negative");
+    if (restarts < 0) detail::fail_argument("restarts", restarts, "must be non-negative");
+}
+
+RoutePlanner::RoutePlanner(RoutePlannerOptions options) : options_(std::move(options)) { options_.validate(); }
+
+Route RoutePlanner::plan(const OperatingGraph& graph, const RouteRequest& request) const {
+    const auto clock_start = std::chrono::steady_clock::now();
+    request.validate(graph);
+    const RoutePlannerOptions& o = options_;
+    Route out;
+    out.budget = request.budget;
+    out.solver = o.solver;
+    out.seed = o.settings.foa.seed;
+    auto finish = [&] {
+        out.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - clock_start).count();
+        return out;
+    };
+    const detail::RouteContext context(graph, request, o.objective);
+    out.shortest_time = context.from_start()[static_cast<std::size_t>(request.target)];
+    if (!(out.shortest_time <= request.budget * (1 + 1e-12))) {
+        out.message = std::isfinite(out.shortest_time)
+                          ? "the fastest path from node " + std::to_string(request.start) + " to node " +
+                                std::to_string(request.target) + " takes " + detail::to_text(out.shortest_time) +
+                                " s, more than the budget of " + detail::to_text(request.budget) + " s"
+                          : "node " + std::to_string(request.target) + " cannot be reached from node " +
+                                std::to_string(request.start) + " on the usable edges";
+        out.cost = kInf;
+        return finish();
+    }
+
+    const bool local_search = o.solver == "foa+ls";
+    const RouteProblem problem(context, local_search ? std::max(1, o.local_search_rounds) : 0);
+    SolverSettings settings = o.settings;
+    if (local_search) settings.foa.iterations = o.memetic_iterations;
+    const Result r = make_optimizer(local_search ? "foa" : o.solver, settings)->solve(problem);
+    detail::Walk best = problem.best();
+    if (local_search) {
+        // Iterated local search: from the FOA's best and from fresh random decodes, the kicks
+        // shared between the chains, the best chain's result kept.
+        const int chains = std::max(1, std::min(o.restarts + 1, o.kicks));
+        detail::Rng rng(o.settings.foa.seed ^ 0x5851f42d4c957f2dULL);
+        for (int c = 0; c < chains; ++c) {
+            detail::Walk w = best;
+            if (c > 0) {
+                Eigen::VectorXd priority(problem.dimension());
+                for (Eigen::Index k = 0; k < priority.size(); ++k) priority(k) = rng.uniform01();
+                w = context.decode(priority);
+            }
+            context.perturb_and_improve(w, o.kicks / chains, rng.next());
+            if (c == 0 || context.better(w, best)) best = w;
+        }
+    }
+
+    out.status = RouteStatus::Feasible;
+    out.solver_status = r.status;
+    out.evaluations = r.evaluations;
+    out.log = r.log;
+    out.nodes = best.nodes;
+    out.score = best.score;
+    for (std::size_t k = 0; k + 1 < out.nodes.size(); ++k) {
+        const int a = out.nodes[k], b = out.nodes[k + 1];
+        const int e = graph.edge_index(a, b);
+        out.expected_leg_times.push_back(request.edge_times(e, graph.edges()(e, 0) == a ? 0 : 1));
+        out.time += out.expected_leg_times.back();
+    }
+    out.cost = o.objective == RouteObjective::Score ? -out.score : route_time_fit_cost(out.time, request.budget);
+    return finish();
+}
+
+Route plan_route(const OperatingGraph& graph, const RouteRequest& request, const RoutePlannerOptions& options) {
+    return RoutePlanner(options).plan(graph, request);
+}
+
+std::string check_route(const OperatingGraph& graph, const RouteRequest& request, const std::vector<int>& nodes) {
+    request.validate(graph);
+    if (nodes.empty()) return "the route is empty";
+    if (nodes.front() != request.start) return "the route does not start at node " + std::to_string(request.start);
+    if (nodes.back() != request.target) return "the route does not end at node " + std::to_string(request.target);
+    std::vector<char> used(static_cast<std::size_t>(graph.n_edges()), 0);
+    for (int e : request.removed_edges) used[static_cast<std::size_t>(e)] = 2;
+    double time = 0.0;
+    for (std::size_t k = 0; k + 1 < nodes.size(); ++k) {
+        const int a = nodes[k], b = nodes[k + 1];
+        if (a < 0 || a >= graph.n_nodes() || b < 0 || b >= graph.n_nodes()) return "unknown node on the route";
+        const int e = graph.edge_index(a, b);
+        const std::string leg = std::to_string(a) + " -> " + std::to_string(b);
+        if (e < 0) return "no edge " + leg;
+        if (used[static_cast<std::size_t>(e)] == 2) return "edge " + leg + " is removed";
+        if (used[static_cast<std::size_t>(e)] == 1) return "edge " + leg + " is used twice";
+        used[static_cast<std::size_t>(e)] = 1;
+        time += request.edge_times(e, graph.edges()(e, 0) == a ? 0 : 1);
+    }
+    if (!(time <= request.budget * (1 + 1e-9))) return "the route takes " + detail::to_text(time) + " s, over the budget";
+    return "";
+}
+
+}  // namespace auvplan

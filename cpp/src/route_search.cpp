@@ -1,0 +1,492 @@
+#include "route_search.hpp"
+
+#include "auvplan/detail/random.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <queue>
+#include <utility>
+
+namespace auvplan::detail {
+
+namespace {
+constexpr double kInf = std::numeric_limits<double>::infinity();
+/// Budget round-off: sums of edge times may exceed an exactly fitting budget by a few ulps.
+constexpr double kSlack = 1e-12;
+}  // namespace
+
+RouteContext::RouteContext(const OperatingGraph& graph, const RouteRequest& request, RouteObjective objective)
+    : n_(graph.n_nodes()),
+      start_(request.start),
+      target_(request.target),
+      budget_(request.budget),
+      objective_(objective),
+      score_(graph.scores().data(), graph.scores().data() + graph.n_nodes()),
+      out_(static_cast<std::size_t>(n_)),
+      in_(static_cast<std::size_t>(n_)),
+      n_edges_(graph.n_edges()),
+      forward_(static_cast<std::size_t>(n_)),
+      reverse_(static_cast<std::size_t>(n_)) {
+    for (int c : request.collected) score_[static_cast<std::size_t>(c)] = 0.0;
+    std::vector<char> removed(static_cast<std::size_t>(n_edges_), 0);
+    for (int e : request.removed_edges) removed[static_cast<std::size_t>(e)] = 1;
+    const Eigen::MatrixX2i& edges = graph.edges();
+    for (int k = 0; k < n_edges_; ++k) {
+        if (removed[static_cast<std::size_t>(k)]) continue;
+        const int a = edges(k, 0), b = edges(k, 1);
+        const double ab = request.edge_times(k, 0), ba = request.edge_times(k, 1);
+        if (std::isfinite(ab)) {
+            out_[static_cast<std::size_t>(a)].push_back({b, k, ab});
+            in_[static_cast<std::size_t>(b)].push_back({a, k, ab});
+        }
+        if (std::isfinite(ba)) {
+            out_[static_cast<std::size_t>(b)].push_back({a, k, ba});
+            in_[static_cast<std::size_t>(a)].push_back({b, k, ba});
+        }
+    }
+    from_start_ = forward(start_).time;
+    to_target_ = reverse(target_).time;
+    position_.assign(static_cast<std::size_t>(n_), -1);
+    double smallest = kInf;
+    for (int v = 0; v < n_; ++v) {
+        const auto sv = static_cast<std::size_t>(v);
+        if (from_start_[sv] + to_target_[sv] <= budget_ * (1 + kSlack)) {
+            position_[sv] = static_cast<int>(reachable_.size());
+            reachable_.push_back(v);
+        }
+        if (score_[sv] > 0.0) smallest = std::min(smallest, score_[sv]);
+    }
+    // Ties (equal scores or equal time fits) are broken by a term too small to outweigh any
+    // difference in the primary objective.
+    tie_weight_ = 1e-6 * (std::isfinite(smallest) ? smallest : 1.0);
+    node_marks_.assign(static_cast<std::size_t>(n_), 0);
+    edge_marks_.assign(static_cast<std::size_t>(n_edges_), 0);
+}
+
+void RouteContext::dijkstra(int source, bool backwards, Row& row) const {
+    const auto& adjacency = backwards ? in_ : out_;
+    row.time.assign(static_cast<std::size_t>(n_), kInf);
+    row.previous.assign(static_cast<std::size_t>(n_), -1);
+    row.edge.assign(static_cast<std::size_t>(n_), -1);
+    using Item = std::pair<double, int>;
+    std::priority_queue<Item, std::vector<Item>, std::greater<>> queue;
+    row.time[static_cast<std::size_t>(source)] = 0.0;
+    queue.push({0.0, source});
+    while (!queue.empty()) {
+        const auto [t, u] = queue.top();
+        queue.pop();
+        if (t > row.time[static_cast<std::size_t>(u)]) continue;
+        for (const Arc& a : adjacency[static_cast<std::size_t>(u)]) {
+            const double ta = t + a.time;
+            if (ta < row.time[static_cast<std::size_t>(a.to)]) {
+                row.time[static_cast<std::size_t>(a.to)] = ta;
+                row.previous[static_cast<std::size_t>(a.to)] = u;
+                row.edge[static_cast<std::size_t>(a.to)] = a.edge;
+                queue.push({ta, a.to});
+            }
+        }
+    }
+}
+
+const RouteContext::Row& RouteContext::forward(int u) const {
+    auto& slot = forward_[static_cast<std::size_t>(u)];
+    if (!slot) {
+        slot = std::make_unique<Row>();
+        dijkstra(u, false, *slot);
+    }
+    return *slot;
+}
+
+const RouteContext::Row& RouteContext::reverse(int u) const {
+    auto& slot = reverse_[static_cast<std::size_t>(u)];
+    if (!slot) {
+        slot = std::make_unique<Row>();
+        dijkstra(u, true, *slot);
+    }
+    return *slot;
+}
+
+int RouteContext::next_mark(std::vector<int>& marks, int& value) {
+    if (++value == std::numeric_limits<int>::max()) {
+        std::fill(marks.begin(), marks.end(), 0);
+        value = 1;
+    }
+    return value;
+}
+
+double RouteContext::walk_score(const std::vector<int>& nodes) const {
+    const int mark = next_mark(node_marks_, node_mark_);
+    double s = 0.0;
+    for (int v : nodes) {
+        int& m = node_marks_[static_cast<std::size_t>(v)];
+        if (m != mark) {
+            m = mark;
+            s += score_[static_cast<std::size_t>(v)];
+        }
+    }
+    return s;
+}
+
+bool RouteContext::better(const Walk& a, const Walk& b) const { return cost(a) < cost(b); }
+
+double RouteContext::cost(const Walk& w) const {
+    if (objective_ == RouteObjective::Score) return -w.score + tie_weight_ * w.time / budget_;
+    return (budget_ - w.time) / budget_ - 1e-9 * w.score / (1.0 + w.score);
+}
+
+bool RouteContext::close(Walk& walk, std::vector<int>& edges, std::vector<char>& used) const {
+    // Fastest path on unused edges from the walk's end to the target.
+    const int from = walk.nodes.back();
+    if (from == target_) return true;
+    std::vector<double> time(static_cast<std::size_t>(n_), kInf);
+    std::vector<int> previous(static_cast<std::size_t>(n_), -1), via(static_cast<std::size_t>(n_), -1);
+    using Item = std::pair<double, int>;
+    std::priority_queue<Item, std::vector<Item>, std::greater<>> queue;
+    time[static_cast<std::size_t>(from)] = 0.0;
+    queue.push({0.0, from});
+    while (!queue.empty()) {
+        const auto [t, u] = queue.top();
+        queue.pop();
+        if (t > time[static_cast<std::size_t>(u)]) continue;
+        if (u == target_) break;
+        for (const Arc& a : out_[static_cast<std::size_t>(u)]) {
+            if (used[static_cast<std::size_t>(a.edge)]) continue;
+            const double ta = t + a.time;
+            if (ta < time[static_cast<std::size_t>(a.to)]) {
+                time[static_cast<std::size_t>(a.to)] = ta;
+                previous[static_cast<std::size_t>(a.to)] = u;
+                via[static_cast<std::size_t>(a.to)] = a.edge;
+                queue.push({ta, a.to});
+            }
+        }
+    }
+    if (walk.time + time[static_cast<std::size_t>(target_)] > budget_ * (1 + kSlack)) return false;
+    std::vector<int> tail;
+    for (int v = target_; v != from; v = previous[static_cast<std::size_t>(v)]) tail.push_back(v);
+    std::reverse(tail.begin(), tail.end());
+    for (int v : tail) {
+        const int e = via[static_cast<std::size_t>(v)];
+        used[static_cast<std::size_t>(e)] = 1;
+        edges.push_back(e);
+        walk.nodes.push_back(v);
+    }
+    walk.time += time[static_cast<std::size_t>(target_)];
+    return true;
+}
+
+Walk RouteContext::decode(const Eigen::VectorXd& priority) const {
+    Walk w;
+    w.nodes.push_back(start_);
+    std::vector<char> used(static_cast<std::size_t>(n_edges_), 0);
+    std::vector<int> edges;               // the edge of each step
+    std::vector<double> step_times;       // and its time
+    int cur = start_;
+    const double limit = budget_ * (1 + kSlack);
+    std::vector<char> seen(static_cast<std::size_t>(n_), 0);
+    seen[static_cast<std::size_t>(start_)] = 1;
+    for (;;) {
+        // A step's value is its head's priority per second of travel, a hundredth of that when
+        // the head has nothing (left) to collect, so that a priority vector orders the visits
+        // and the walk does not wander.
+        int best = -1;
+        double best_value = -kInf;
+        const Arc* best_arc = nullptr;
+        for (const Arc& a : out_[static_cast<std::size_t>(cur)]) {
+            if (used[static_cast<std::size_t>(a.edge)] || a.to == target_) continue;  // the target closes the walk
+            const int p = position_[static_cast<std::size_t>(a.to)];
+            if (p < 0 || w.time + a.time + to_target_[static_cast<std::size_t>(a.to)] > limit) continue;
+            const bool fresh = !seen[static_cast<std::size_t>(a.to)] && score_[static_cast<std::size_t>(a.to)] > 0.0;
+            const double value = (fresh ? 1.0 : 0.01) * (0.1 + priority(p)) / std::max(a.time, 1e-12 * budget_);
+            if (value > best_value) {
+                best_value = value;
+                best = a.to;
+                best_arc = &a;
+            }
+        }
+        if (best < 0) break;
+        used[static_cast<std::size_t>(best_arc->edge)] = 1;
+        edges.push_back(best_arc->edge);
+        step_times.push_back(best_arc->time);
+        w.time += best_arc->time;
+        w.nodes.push_back(best);
+        seen[static_cast<std::size_t>(best)] = 1;
+        cur = best;
+    }
+    // A dead end away from the target: close it, backing up a step at a time if need be. From
+    // the start with no edge used the fastest path fits, since the request is feasible.
+    while (!close(w, edges, used)) {
+        used[static_cast<std::size_t>(edges.back())] = 0;
+        edges.pop_back();
+        w.time -= step_times.back();
+        step_times.pop_back();
+        w.nodes.pop_back();
+        if (w.nodes.size() == 1) w.time = 0.0;  // no drift from the subtractions
+    }
+    w.score = walk_score(w.nodes);
+    return w;
+}
+
+std::vector<int> RouteContext::stops_of(const Walk& walk) const {
+    const int mark = next_mark(node_marks_, node_mark_);
+    std::vector<int> stops{start_};
+    node_marks_[static_cast<std::size_t>(start_)] = mark;
+    node_marks_[static_cast<std::size_t>(target_)] = mark;
+    for (int v : walk.nodes) {
+        int& m = node_marks_[static_cast<std::size_t>(v)];
+        if (m != mark) {
+            m = mark;
+            stops.push_back(v);
+        }
+    }
+    stops.push_back(target_);
+    return stops;
+}
+
+bool RouteContext::expand(const std::vector<int>& stops, Walk& out) const {
+    const int mark = next_mark(edge_marks_, edge_mark_);
+    out.nodes.assign(1, stops.front());
+    out.time = 0.0;
+    std::vector<int> leg;
+    for (std::size_t k = 0; k + 1 < stops.size(); ++k) {
+        const int a = stops[k], b = stops[k + 1];
+        if (a == b) continue;
+        const Row& row = forward(a);
+        if (!std::isfinite(row.time[static_cast<std::size_t>(b)])) return false;
+        leg.clear();
+        for (int v = b; v != a; v = row.previous[static_cast<std::size_t>(v)]) {
+            int& m = edge_marks_[static_cast<std::size_t>(row.edge[static_cast<std::size_t>(v)])];
+            if (m == mark) return false;  // an edge twice
+            m = mark;
+            leg.push_back(v);
+        }
+        out.nodes.insert(out.nodes.end(), leg.rbegin(), leg.rend());
+        out.time += row.time[static_cast<std::size_t>(b)];
+    }
+    out.score = walk_score(out.nodes);
+    return true;
+}
+
+void RouteContext::improve(Walk& walk, int rounds, double detour_exponent, const std::vector<int>& tabu) const {
+    std::vector<int> stops = stops_of(walk);
+    Walk cur;
+    const double limit = budget_ * (1 + kSlack);
+    if (!expand(stops, cur) || cur.time > limit || better(walk, cur)) return;
+    Walk trial;
+    auto try_stops = [&](const std::vector<int>& candidate) {
+        if (expand(candidate, trial) && trial.time <= limit && better(trial, cur)) {
+            std::swap(cur, trial);
+            stops = candidate;
+            return true;
+        }
+        return false;
+    };
+    auto leg_time = [&](int a, int b) { return a == b ? 0.0 : forward(a).time[static_cast<std::size_t>(b)]; };
+    auto detour = [&](int a, int v, int b) {
+        return leg_time(a, v) + reverse(b).time[static_cast<std::size_t>(v)] - leg_time(a, b);
+    };
+    const bool by_score = objective_ == RouteObjective::Score;
+
+    // Insertion: the unvisited node whose cheapest detour fits and is the best value (score per
+    // second; for time_fit the longest detour that fits), until none fits.
+    bool first_insertion = true;
+    auto insertion = [&] {
+        bool any = false;
+        const bool keep_out = first_insertion;  // the tabu nodes wait for the second pass
+        first_insertion = false;
+        for (;;) {
+            const int mark = next_mark(node_marks_, node_mark_);
+            for (int v : cur.nodes) node_marks_[static_cast<std::size_t>(v)] = mark;
+            if (keep_out)
+                for (int v : tabu) node_marks_[static_cast<std::size_t>(v)] = mark;
+            struct Option { double rank; int node; std::size_t at; };
+            std::vector<Option> options;
+            for (int v : reachable_) {
+                if (node_marks_[static_cast<std::size_t>(v)] == mark) continue;
+                if (by_score && score_[static_cast<std::size_t>(v)] <= 0.0) continue;
+                double best = kInf;
+                std::size_t at = 0;
+                for (std::size_t p = 0; p + 1 < stops.size(); ++p) {
+                    const double d = detour(stops[p], v, stops[p + 1]);
+                    if (d < best) { best = d; at = p; }
+                }
+                if (!(cur.time + best <= limit)) continue;
+                const double rank = by_score ? score_[static_cast<std::size_t>(v)] /
+                                                   std::pow(std::max(best, 1e-12 * budget_), detour_exponent)
+                                             : best;
+                options.push_back({rank, v, at});
+            }
+            std::sort(options.begin(), options.end(), [](const Option& a, const Option& b) { return a.rank > b.rank; });
+            bool inserted = false;
+            for (std::size_t i = 0; i < options.size() && i < 8 && !inserted; ++i) {
+                std::vector<int> candidate = stops;
+                candidate.insert(candidate.begin() + static_cast<std::ptrdiff_t>(options[i].at) + 1, options[i].node);
+                inserted = try_stops(candidate);
+            }
+            if (!inserted) return any;
+            any = true;
+        }
+    };
+
+    // 2-opt on the stops: reverse stops i..j when it saves time (directed times: the reversed
+    // legs are priced in their new direction).
+    auto two_opt = [&] {
+        bool any = false;
+        for (bool again = true; again;) {
+            again = false;
+            const std::size_t k = stops.size();
+            if (k < 4) return any;
+            std::vector<double> fwd(k - 1), bwd(k - 1), fwd_sum(k, 0.0), bwd_sum(k, 0.0);
+            for (std::size_t p = 0; p + 1 < k; ++p) {
+                fwd[p] = leg_time(stops[p], stops[p + 1]);
+                bwd[p] = leg_time(stops[p + 1], stops[p]);
+                fwd_sum[p + 1] = fwd_sum[p] + fwd[p];
+                bwd_sum[p + 1] = bwd_sum[p] + bwd[p];
+            }
+            for (std::size_t i = 1; i + 2 < k && !again; ++i)
+                for (std::size_t j = i + 1; j + 1 < k && !again; ++j) {
+                    const double before = fwd[i - 1] + fwd[j] + (fwd_sum[j] - fwd_sum[i]);
+                    const double after = leg_time(stops[i - 1], stops[j]) + leg_time(stops[i], stops[j + 1]) +
+                                         (bwd_sum[j] - bwd_sum[i]);
+                    if (after < before - 1e-12 * budget_) {
+                        std::vector<int> candidate = stops;
+                        std::reverse(candidate.begin() + static_cast<std::ptrdiff_t>(i),
+                                     candidate.begin() + static_cast<std::ptrdiff_t>(j) + 1);
+                        again = try_stops(candidate);
+                        any = any || again;
+                    }
+                }
+        }
+        return any;
+    };
+
+    // Exchange: replace an interior stop by an unvisited node in its place when that is better.
+    auto exchange = [&] {
+        bool any = false;
+        const int mark = next_mark(node_marks_, node_mark_);
+        for (int v : cur.nodes) node_marks_[static_cast<std::size_t>(v)] = mark;
+        for (std::size_t p = 1; p + 1 < stops.size(); ++p) {
+            const int a = stops[p - 1], u = stops[p], b = stops[p + 1];
+            const double here = leg_time(a, u) + leg_time(u, b);
+            int best = -1;
+            double best_key = 0.0;
+            for (int v : reachable_) {
+                if (node_marks_[static_cast<std::size_t>(v)] == mark) continue;
+                const double t = cur.time - here + leg_time(a, v) + reverse(b).time[static_cast<std::size_t>(v)];
+                if (!(t <= limit)) continue;
+                const double gain = by_score ? score_[static_cast<std::size_t>(v)] - score_[static_cast<std::size_t>(u)] : 0.0;
+                const double key = by_score ? (gain > 0.0 ? gain : (gain == 0.0 && t < cur.time ? 1e-9 : 0.0))
+                                            : t - cur.time;
+                if (key > best_key) { best_key = key; best = v; }
+            }
+            if (best >= 0) {
+                std::vector<int> candidate = stops;
+                candidate[p] = best;
+                if (try_stops(candidate)) {
+                    any = true;
+                    node_marks_[static_cast<std::size_t>(best)] = mark;
+                }
+            }
+        }
+        return any;
+    };
+
+    // Relocation (or-opt): move one stop to where it costs least, when that saves time.
+    auto relocate = [&] {
+        bool any = false;
+        for (std::size_t p = 1; p + 1 < stops.size(); ++p) {
+            const int u = stops[p];
+            const double saving = leg_time(stops[p - 1], u) + leg_time(u, stops[p + 1]) -
+                                  leg_time(stops[p - 1], stops[p + 1]);
+            std::vector<int> rest = stops;
+            rest.erase(rest.begin() + static_cast<std::ptrdiff_t>(p));
+            double best = saving - 1e-12 * budget_;
+            std::size_t at = 0;
+            for (std::size_t q = 0; q + 1 < rest.size(); ++q) {
+                if (q + 1 == p) continue;  // its own place
+                const double d = detour(rest[q], u, rest[q + 1]);
+                if (d < best) { best = d; at = q + 1; }
+            }
+            if (at == 0) continue;
+            rest.insert(rest.begin() + static_cast<std::ptrdiff_t>(at), u);
+            if (try_stops(rest)) any = true;
+        }
+        return any;
+    };
+
+    // Removal and re-insertion: drop the stop that buys least (score per second saved) and
+    // refill; kept only when the result is better.
+    auto remove_reinsert = [&] {
+        if (stops.size() < 3) return false;
+        std::size_t worst = 0;
+        double worst_rank = kInf;
+        for (std::size_t p = 1; p + 1 < stops.size(); ++p) {
+            const double saving = leg_time(stops[p - 1], stops[p]) + leg_time(stops[p], stops[p + 1]) -
+                                  leg_time(stops[p - 1], stops[p + 1]);
+            const double rank = by_score ? score_[static_cast<std::size_t>(stops[p])] / std::max(saving, 1e-12 * budget_)
+                                         : -saving;
+            if (rank < worst_rank) { worst_rank = rank; worst = p; }
+        }
+        if (worst == 0) return false;
+        const std::vector<int> saved_stops = stops;
+        const Walk saved = cur;
+        std::vector<int> candidate = stops;
+        candidate.erase(candidate.begin() + static_cast<std::ptrdiff_t>(worst));
+        if (!expand(candidate, trial) || trial.time > limit) return false;
+        std::swap(cur, trial);
+        stops = candidate;
+        insertion();
+        if (better(cur, saved)) return true;
+        cur = saved;
+        stops = saved_stops;
+        return false;
+    };
+
+    for (int round = 0; rounds < 0 || round < rounds; ++round) {
+        bool improved = insertion();
+        improved = two_opt() || improved;
+        improved = relocate() || improved;
+        improved = exchange() || improved;
+        improved = insertion() || improved;
+        improved = remove_reinsert() || improved;
+        if (!improved) break;
+    }
+    walk = cur;
+}
+
+void RouteContext::perturb_and_improve(Walk& walk, int kicks, std::uint64_t seed) const {
+    improve(walk, -1);
+    Rng rng(seed);
+    Walk current = walk, trial;
+    for (int kick = 0; kick < kicks; ++kick) {
+        std::vector<int> stops = stops_of(current);
+        const std::vector<int> before = stops;
+        const std::size_t interior = stops.size() - 2;
+        if (interior == 0) break;
+        // Remove 1 .. max(3, 15 %) of the stops, as a run or scattered.
+        const std::size_t most = std::max<std::size_t>(3, interior * 15 / 100);
+        const std::size_t drop = 1 + static_cast<std::size_t>(rng.index(std::min<std::uint64_t>(most, interior)));
+        if (rng.uniform01() < 0.5) {
+            const std::size_t first = 1 + static_cast<std::size_t>(rng.index(interior - drop + 1));
+            stops.erase(stops.begin() + static_cast<std::ptrdiff_t>(first),
+                        stops.begin() + static_cast<std::ptrdiff_t>(first + drop));
+        } else {
+            for (std::size_t d = 0; d < drop && stops.size() > 2; ++d)
+                stops.erase(stops.begin() + 1 + static_cast<std::ptrdiff_t>(rng.index(stops.size() - 2)));
+        }
+        if (!expand(stops, trial) || trial.time > budget_ * (1 + kSlack)) continue;
+        // Refill with a randomly chosen greed: score per second, per square second, per root.
+        constexpr double kExponents[] = {1.0, 1.0, 0.5, 2.0};
+        std::vector<int> removed;  // kept out of the first refill, so that it explores
+        for (int v : before)
+            if (std::find(stops.begin(), stops.end(), v) == stops.end()) removed.push_back(v);
+        improve(trial, -1, kExponents[rng.index(4)], removed);
+        // Walk on from a result that is better than the current one, or now and then from any
+        // result (so the search leaves a local optimum); fall back to the best after a streak.
+        if (better(trial, current) || rng.uniform01() < 0.1) current = trial;
+        if (better(current, walk)) walk = current;
+        else if (kick % 20 == 19) current = walk;
+    }
+}
+
+}  // namespace auvplan::detail
