@@ -11,6 +11,7 @@ pybind11_add_module(_core MODULE
   bind_local_planner.cpp
   bind_optimizer.cpp
   bind_reference_planner.cpp
+  bind_route_planner.cpp
   bind_units.cpp
   bind_vehicle.cpp
   bind_zermelo.cpp

@@ -15,6 +15,7 @@ void bind_kinematics(py::module_& m);
 void bind_optimizer(py::module_& m);
 void bind_reference_planner(py::module_& m);
 void bind_local_planner(py::module_& m);
+void bind_route_planner(py::module_& m);
 void bind_zermelo(py::module_& m);
 
 PYBIND11_MODULE(_core, m) {
@@ -30,5 +31,6 @@ PYBIND11_MODULE(_core, m) {
     bind_optimizer(m);
     bind_reference_planner(m);
     bind_local_planner(m);
+    bind_route_planner(m);
     bind_zermelo(m);
 }

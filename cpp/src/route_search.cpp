@@ -14,6 +14,51 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 /// Budget round-off: sums of edge times may exceed an exactly fitting budget by a few ulps.
 constexpr double kSlack = 1e-12;
+/// Up to this many reachable nodes the local search tries every node at every position; above
+/// it, each node only next to its kNear nearest (a full scan costs O(nodes x stops) per move).
+constexpr std::size_t kFullScan = 300;
+constexpr std::size_t kNear = 16;
+
+/// The k nearest other points (by horizontal distance) of each point, through a uniform grid.
+std::vector<std::vector<int>> nearest(const std::vector<Eigen::Vector2d>& pts, std::size_t k) {
+    const std::size_t n = pts.size();
+    Eigen::Vector2d lo = pts[0], hi = pts[0];
+    for (const auto& p : pts) { lo = lo.cwiseMin(p); hi = hi.cwiseMax(p); }
+    const double area = std::max((hi.x() - lo.x()) * (hi.y() - lo.y()), 1e-12);
+    const double cell = std::max(std::sqrt(area * 4.0 / static_cast<double>(n)), 1e-9);  // about 4 per cell
+    const int nx = std::max(1, static_cast<int>((hi.x() - lo.x()) / cell) + 1);
+    const int ny = std::max(1, static_cast<int>((hi.y() - lo.y()) / cell) + 1);
+    std::vector<std::vector<int>> grid(static_cast<std::size_t>(nx * ny));
+    auto cell_of = [&](const Eigen::Vector2d& p) {
+        return std::pair<int, int>{std::min(nx - 1, static_cast<int>((p.x() - lo.x()) / cell)),
+                                   std::min(ny - 1, static_cast<int>((p.y() - lo.y()) / cell))};
+    };
+    for (std::size_t i = 0; i < n; ++i) {
+        const auto [cx, cy] = cell_of(pts[i]);
+        grid[static_cast<std::size_t>(cy * nx + cx)].push_back(static_cast<int>(i));
+    }
+    std::vector<std::vector<int>> out(n);
+    std::vector<std::pair<double, int>> found;
+    for (std::size_t i = 0; i < n; ++i) {
+        const auto [cx, cy] = cell_of(pts[i]);
+        found.clear();
+        for (int ring = 0;; ++ring) {
+            for (int y = cy - ring; y <= cy + ring; ++y)
+                for (int x = cx - ring; x <= cx + ring; ++x) {
+                    if (x < 0 || y < 0 || x >= nx || y >= ny) continue;
+                    if (std::max(std::abs(x - cx), std::abs(y - cy)) != ring) continue;  // the ring only
+                    for (int j : grid[static_cast<std::size_t>(y * nx + x)])
+                        if (static_cast<std::size_t>(j) != i) found.push_back({(pts[static_cast<std::size_t>(j)] - pts[i]).squaredNorm(), j});
+                }
+            // Everything within ring * cell has been seen.
+            std::sort(found.begin(), found.end());
+            const bool all = ring > std::max(nx, ny);
+            if (all || (found.size() >= k && found[k - 1].first <= (ring * cell) * (ring * cell))) break;
+        }
+        for (std::size_t j = 0; j < std::min(k, found.size()); ++j) out[i].push_back(found[j].second);
+    }
+    return out;
+}
 }  // namespace
 
 RouteContext::RouteContext(const OperatingGraph& graph, const RouteRequest& request, RouteObjective objective)
@@ -61,7 +106,18 @@ RouteContext::RouteContext(const OperatingGraph& graph, const RouteRequest& requ
     // difference in the primary objective.
     tie_weight_ = 1e-6 * (std::isfinite(smallest) ? smallest : 1.0);
     node_marks_.assign(static_cast<std::size_t>(n_), 0);
+    scratch_marks_.assign(static_cast<std::size_t>(n_), 0);
     edge_marks_.assign(static_cast<std::size_t>(n_edges_), 0);
+    best_detour_.assign(static_cast<std::size_t>(n_), kInf);
+    best_position_.assign(static_cast<std::size_t>(n_), 0);
+    if (reachable_.size() > kFullScan) {
+        std::vector<Eigen::Vector2d> pts;
+        for (int v : reachable_) pts.push_back(graph.position(v).head<2>());
+        const auto local = nearest(pts, kNear);
+        near_.resize(static_cast<std::size_t>(n_));
+        for (std::size_t i = 0; i < reachable_.size(); ++i)
+            for (int j : local[i]) near_[static_cast<std::size_t>(reachable_[i])].push_back(reachable_[static_cast<std::size_t>(j)]);
+    }
 }
 
 void RouteContext::dijkstra(int source, bool backwards, Row& row) const {
@@ -193,10 +249,12 @@ Walk RouteContext::decode(const Eigen::VectorXd& priority) const {
         double best_value = -kInf;
         const Arc* best_arc = nullptr;
         for (const Arc& a : out_[static_cast<std::size_t>(cur)]) {
-            if (used[static_cast<std::size_t>(a.edge)] || a.to == target_) continue;  // the target closes the walk
+            if (used[static_cast<std::size_t>(a.edge)]) continue;
             const int p = position_[static_cast<std::size_t>(a.to)];
             if (p < 0 || w.time + a.time + to_target_[static_cast<std::size_t>(a.to)] > limit) continue;
-            const bool fresh = !seen[static_cast<std::size_t>(a.to)] && score_[static_cast<std::size_t>(a.to)] > 0.0;
+            // The target is passed through like any node; the walk ends there only when no step is left.
+            const bool fresh = !seen[static_cast<std::size_t>(a.to)] && score_[static_cast<std::size_t>(a.to)] > 0.0 &&
+                               a.to != target_;
             const double value = (fresh ? 1.0 : 0.01) * (0.1 + priority(p)) / std::max(a.time, 1e-12 * budget_);
             if (value > best_value) {
                 best_value = value;
@@ -301,20 +359,50 @@ void RouteContext::improve(Walk& walk, int rounds, double detour_exponent, const
                 for (int v : tabu) node_marks_[static_cast<std::size_t>(v)] = mark;
             struct Option { double rank; int node; std::size_t at; };
             std::vector<Option> options;
-            for (int v : reachable_) {
-                if (node_marks_[static_cast<std::size_t>(v)] == mark) continue;
-                if (by_score && score_[static_cast<std::size_t>(v)] <= 0.0) continue;
-                double best = kInf;
-                std::size_t at = 0;
-                for (std::size_t p = 0; p + 1 < stops.size(); ++p) {
-                    const double d = detour(stops[p], v, stops[p + 1]);
-                    if (d < best) { best = d; at = p; }
-                }
-                if (!(cur.time + best <= limit)) continue;
+            auto consider = [&](int v, double best, std::size_t at) {
+                if (!(cur.time + best <= limit)) return;
                 const double rank = by_score ? score_[static_cast<std::size_t>(v)] /
                                                    std::pow(std::max(best, 1e-12 * budget_), detour_exponent)
                                              : best;
                 options.push_back({rank, v, at});
+            };
+            auto wanted = [&](int v) {
+                return node_marks_[static_cast<std::size_t>(v)] != mark && (!by_score || score_[static_cast<std::size_t>(v)] > 0.0);
+            };
+            if (near_.empty()) {
+                // Every node at every position.
+                for (int v : reachable_) {
+                    if (!wanted(v)) continue;
+                    double best = kInf;
+                    std::size_t at = 0;
+                    for (std::size_t p = 0; p + 1 < stops.size(); ++p) {
+                        const double d = detour(stops[p], v, stops[p + 1]);
+                        if (d < best) { best = d; at = p; }
+                    }
+                    consider(v, best, at);
+                }
+            } else {
+                // Large graphs: a node is tried only next to the stops it is among the nearest of.
+                const int seen = next_mark(scratch_marks_, scratch_mark_);
+                std::vector<int> touched;
+                for (std::size_t p = 0; p + 1 < stops.size(); ++p)
+                    for (int end : {stops[p], stops[p + 1]})
+                        for (int v : near_[static_cast<std::size_t>(end)]) {
+                            if (!wanted(v)) continue;
+                            const double d = detour(stops[p], v, stops[p + 1]);
+                            const auto sv = static_cast<std::size_t>(v);
+                            if (scratch_marks_[sv] != seen) {
+                                scratch_marks_[sv] = seen;
+                                touched.push_back(v);
+                                best_detour_[sv] = kInf;
+                            }
+                            if (d < best_detour_[sv]) {
+                                best_detour_[sv] = d;
+                                best_position_[sv] = p;
+                            }
+                        }
+                for (int v : touched)
+                    consider(v, best_detour_[static_cast<std::size_t>(v)], best_position_[static_cast<std::size_t>(v)]);
             }
             std::sort(options.begin(), options.end(), [](const Option& a, const Option& b) { return a.rank > b.rank; });
             bool inserted = false;
@@ -332,31 +420,33 @@ void RouteContext::improve(Walk& walk, int rounds, double detour_exponent, const
     // legs are priced in their new direction).
     auto two_opt = [&] {
         bool any = false;
-        for (bool again = true; again;) {
-            again = false;
-            const std::size_t k = stops.size();
-            if (k < 4) return any;
-            std::vector<double> fwd(k - 1), bwd(k - 1), fwd_sum(k, 0.0), bwd_sum(k, 0.0);
+        const std::size_t k = stops.size();
+        if (k < 4) return false;
+        std::vector<double> fwd(k - 1), bwd(k - 1), fwd_sum(k, 0.0), bwd_sum(k, 0.0);
+        auto prices = [&] {
             for (std::size_t p = 0; p + 1 < k; ++p) {
                 fwd[p] = leg_time(stops[p], stops[p + 1]);
                 bwd[p] = leg_time(stops[p + 1], stops[p]);
                 fwd_sum[p + 1] = fwd_sum[p] + fwd[p];
                 bwd_sum[p + 1] = bwd_sum[p] + bwd[p];
             }
-            for (std::size_t i = 1; i + 2 < k && !again; ++i)
-                for (std::size_t j = i + 1; j + 1 < k && !again; ++j) {
-                    const double before = fwd[i - 1] + fwd[j] + (fwd_sum[j] - fwd_sum[i]);
-                    const double after = leg_time(stops[i - 1], stops[j]) + leg_time(stops[i], stops[j + 1]) +
-                                         (bwd_sum[j] - bwd_sum[i]);
-                    if (after < before - 1e-12 * budget_) {
-                        std::vector<int> candidate = stops;
-                        std::reverse(candidate.begin() + static_cast<std::ptrdiff_t>(i),
-                                     candidate.begin() + static_cast<std::ptrdiff_t>(j) + 1);
-                        again = try_stops(candidate);
-                        any = any || again;
+        };
+        prices();
+        for (std::size_t i = 1; i + 2 < k; ++i)
+            for (std::size_t j = i + 1; j + 1 < k; ++j) {
+                const double before = fwd[i - 1] + fwd[j] + (fwd_sum[j] - fwd_sum[i]);
+                const double after = leg_time(stops[i - 1], stops[j]) + leg_time(stops[i], stops[j + 1]) +
+                                     (bwd_sum[j] - bwd_sum[i]);
+                if (after < before - 1e-12 * budget_) {
+                    std::vector<int> candidate = stops;
+                    std::reverse(candidate.begin() + static_cast<std::ptrdiff_t>(i),
+                                 candidate.begin() + static_cast<std::ptrdiff_t>(j) + 1);
+                    if (try_stops(candidate)) {
+                        any = true;
+                        prices();  // same length: the scan goes on from here
                     }
                 }
-        }
+            }
         return any;
     };
 
@@ -370,7 +460,8 @@ void RouteContext::improve(Walk& walk, int rounds, double detour_exponent, const
             const double here = leg_time(a, u) + leg_time(u, b);
             int best = -1;
             double best_key = 0.0;
-            for (int v : reachable_) {
+            const std::vector<int>& pool = near_.empty() ? reachable_ : near_[static_cast<std::size_t>(u)];
+            for (int v : pool) {
                 if (node_marks_[static_cast<std::size_t>(v)] == mark) continue;
                 const double t = cur.time - here + leg_time(a, v) + reverse(b).time[static_cast<std::size_t>(v)];
                 if (!(t <= limit)) continue;
@@ -394,6 +485,7 @@ void RouteContext::improve(Walk& walk, int rounds, double detour_exponent, const
     // Relocation (or-opt): move one stop to where it costs least, when that saves time.
     auto relocate = [&] {
         bool any = false;
+        if (!near_.empty()) return false;  // O(stops²) per pass: large graphs rely on 2-opt and refills
         for (std::size_t p = 1; p + 1 < stops.size(); ++p) {
             const int u = stops[p];
             const double saving = leg_time(stops[p - 1], u) + leg_time(u, stops[p + 1]) -
@@ -463,8 +555,8 @@ void RouteContext::perturb_and_improve(Walk& walk, int kicks, std::uint64_t seed
         const std::vector<int> before = stops;
         const std::size_t interior = stops.size() - 2;
         if (interior == 0) break;
-        // Remove 1 .. max(3, 15 %) of the stops, as a run or scattered.
-        const std::size_t most = std::max<std::size_t>(3, interior * 15 / 100);
+        // Remove 1 .. max(3, 15 %, at most 12) of the stops, as a run or scattered.
+        const std::size_t most = std::max<std::size_t>(3, std::min<std::size_t>(12, interior * 15 / 100));
         const std::size_t drop = 1 + static_cast<std::size_t>(rng.index(std::min<std::uint64_t>(most, interior)));
         if (rng.uniform01() < 0.5) {
             const std::size_t first = 1 + static_cast<std::size_t>(rng.index(interior - drop + 1));

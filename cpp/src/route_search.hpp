@@ -34,9 +34,9 @@ public:
     const std::vector<int>& reachable() const { return reachable_; }
 
     /// The priority-vector decoder (the paper's): from the start, always step along the unused
-    /// edge of highest value among those that keep the target reachable within the budget (the
-    /// target itself excepted): the head's priority (+ 0.1) per second of the step, a hundredth of
-    /// that when the head has nothing left to collect. When no step is left, close the walk by
+    /// edge of highest value among those that keep the target reachable within the budget: the
+    /// head's priority (+ 0.1) per second of the step, a hundredth of that when the head has
+    /// nothing left to collect (or is the target). When no step is left, close the walk by
     /// the fastest path to the target on unused edges, backing up when there is none. priority
     /// is indexed by position in reachable().
     Walk decode(const Eigen::VectorXd& priority) const;
@@ -90,11 +90,16 @@ private:
     std::vector<double> from_start_, to_target_;
     std::vector<int> reachable_;
     std::vector<int> position_;  ///< index of a node in reachable_, -1 when not reachable
+    /// On large graphs (more reachable nodes than kFullScan), each reachable node's nearest
+    /// reachable nodes: the local search tries a node only next to these. Empty otherwise.
+    std::vector<std::vector<int>> near_;
     double tie_weight_;
     // Caches and scratch marks: a context serves one planning call on one thread.
     mutable std::vector<std::unique_ptr<Row>> forward_, reverse_;
-    mutable std::vector<int> node_marks_, edge_marks_;
-    mutable int node_mark_ = 0, edge_mark_ = 0;
+    mutable std::vector<int> node_marks_, edge_marks_, scratch_marks_;
+    mutable int node_mark_ = 0, edge_mark_ = 0, scratch_mark_ = 0;
+    mutable std::vector<double> best_detour_;
+    mutable std::vector<std::size_t> best_position_;
 };
 
 }  // namespace auvplan::detail

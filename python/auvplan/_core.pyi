@@ -358,3 +358,47 @@ class ZermeloCase:
     trap: float
 
 def zermelo_cases() -> list[ZermeloCase]: ...
+
+class RouteRequest:
+    start: int
+    target: int
+    budget: float
+    edge_times: FloatArray
+    removed_edges: list[int]
+    collected: list[int]
+    def __init__(self) -> None: ...
+
+class RoutePlannerOptions:
+    solver: str
+    objective: str
+    settings: SolverSettings
+    memetic_iterations: int
+    local_search_rounds: int
+    kicks: int
+    restarts: int
+    def __init__(self) -> None: ...
+
+class Route:
+    status: str
+    message: str
+    nodes: list[int]
+    expected_leg_times: FloatArray
+    time: float
+    score: float
+    budget: float
+    cost: float
+    shortest_time: float
+    solver: str
+    solver_status: str
+    evaluations: int
+    seed: int
+    wall_time: float
+    log: IterationLog
+
+def _plan_route(graph: OperatingGraph, request: RouteRequest, options: RoutePlannerOptions) -> Route: ...
+def expected_edge_times(
+    graph: OperatingGraph, vehicle: Vehicle, *, cost_model: str = "physical", field: Optional[CurrentField] = None,
+    delays: Optional[ArrayLike] = None,
+) -> FloatArray: ...
+def check_route(graph: OperatingGraph, nodes: Sequence[int], request: RouteRequest) -> str: ...
+def route_time_fit_cost(route_time: float, battery_time: float) -> float: ...

@@ -158,3 +158,55 @@ def plot_convergence(path: Any, *, save: Optional[str] = None):
         b.legend(loc="best")
     fig.tight_layout()
     return _finish(fig, save)
+
+
+_ROUTE_STYLES = ["-", "--", "-.", ":"]
+
+
+def plot_routes(
+    graph: "_core.OperatingGraph",
+    routes: Iterable[Any] = (),
+    *,
+    labels: Optional[Sequence[str]] = None,
+    field: Optional["_core.CurrentField"] = None,
+    ax: Any = None,
+    save: Optional[str] = None,
+):
+    """The operating graph (nodes sized by score, edges thin) with routes over it, each in its own
+    colour and line style, start and end marked (the paper's Fig. 6 shows a mission's first route
+    and each re-planned one). routes: Route objects or node lists. field: drawn underneath when
+    given."""
+    node_lists = [list(getattr(r, "nodes", r)) for r in routes]
+    for i, nodes in enumerate(node_lists):
+        if any(not (0 <= int(v) < graph.n_nodes) for v in nodes):
+            raise ValueError(f"routes[{i}]: a node outside the graph's {graph.n_nodes} nodes")
+    if labels is not None and len(labels) != len(node_lists):
+        raise ValueError(f"labels: {len(labels)} given for {len(node_lists)} routes")
+    plt = _pyplot()
+    fig = ax.figure if ax is not None else plt.subplots(figsize=(7, 6))[0]
+    ax = ax if ax is not None else fig.axes[0]
+    pos = graph.positions
+    if field is not None:
+        lo, hi = pos[:, :2].min(0), pos[:, :2].max(0)
+        pad = 0.05 * max(hi[0] - lo[0], hi[1] - lo[1], 1e-9)
+        plot_field(field, extent=(lo[0] - pad, hi[0] + pad, lo[1] - pad, hi[1] + pad), ax=ax)
+    for a, b in graph.edges:
+        ax.plot(pos[[a, b], 0], pos[[a, b], 1], color="0.75", lw=0.6, zorder=1)
+    scores = graph.scores
+    ax.scatter(pos[:, 0], pos[:, 1], s=12 + 30 * scores / max(scores.max(), 1e-12), color="0.35", zorder=2)
+    for i, nodes in enumerate(node_lists):
+        if not nodes:
+            continue
+        p = pos[nodes]
+        label = labels[i] if labels is not None else f"route {i + 1}"
+        line = ax.plot(p[:, 0], p[:, 1], _ROUTE_STYLES[i % len(_ROUTE_STYLES)], lw=2.2 - 0.3 * min(i, 3),
+                       label=label, zorder=3 + i)[0]
+        ax.plot(p[0, 0], p[0, 1], "o", ms=9, color=line.get_color(), zorder=10)
+        ax.plot(p[-1, 0], p[-1, 1], "s", ms=9, color=line.get_color(), zorder=10)
+    ax.set_aspect("equal")
+    ax.set_xlabel("x east (m)")
+    ax.set_ylabel("y north (m)")
+    ax.set_title("Operating graph and routes")
+    if node_lists:
+        ax.legend(loc="best")
+    return _finish(fig, save)

@@ -1,0 +1,100 @@
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include "auvplan/route_planner.hpp"
+#include "convert.hpp"
+
+namespace py = pybind11;
+using namespace auvplan;
+using namespace auvplan::glue;
+
+namespace {
+/// Node indices from a Python sequence of integers.
+std::vector<int> to_nodes(py::handle obj, const std::string& name) {
+    std::vector<int> out;
+    if (obj.is_none()) return out;
+    for (py::handle item : py::iter(obj)) out.push_back(static_cast<int>(to_long(item, name)));
+    return out;
+}
+}  // namespace
+
+void bind_route_planner(py::module_& m) {
+    py::class_<RouteRequest>(m, "RouteRequest", "A planning request: start, target, budget, edge times, re-planning state")
+        .def(py::init<>())
+        .def_readwrite("start", &RouteRequest::start)
+        .def_readwrite("target", &RouteRequest::target)
+        .def_readwrite("budget", &RouteRequest::budget)
+        .def_property(
+            "edge_times", [](const RouteRequest& r) { return to_numpy(r.edge_times); },
+            [](RouteRequest& r, py::object v) { r.edge_times = to_matrix(v, "edge_times", 2); })
+        .def_readwrite("removed_edges", &RouteRequest::removed_edges)
+        .def_readwrite("collected", &RouteRequest::collected);
+
+    py::class_<RoutePlannerOptions>(m, "RoutePlannerOptions")
+        .def(py::init<>())
+        .def_readwrite("solver", &RoutePlannerOptions::solver)
+        .def_property(
+            "objective", [](const RoutePlannerOptions& o) { return to_string(o.objective); },
+            [](RoutePlannerOptions& o, const std::string& name) { o.objective = route_objective_from_string(name); })
+        .def_readwrite("settings", &RoutePlannerOptions::settings)
+        .def_readwrite("memetic_iterations", &RoutePlannerOptions::memetic_iterations)
+        .def_readwrite("local_search_rounds", &RoutePlannerOptions::local_search_rounds)
+        .def_readwrite("kicks", &RoutePlannerOptions::kicks)
+        .def_readwrite("restarts", &RoutePlannerOptions::restarts);
+
+    py::class_<Route>(m, "Route", "A planned route: a walk from start to target within the budget")
+        .def_property_readonly("status", [](const Route& r) { return to_string(r.status); }, "'feasible' or 'infeasible'")
+        .def_readonly("message", &Route::message)
+        .def_readonly("nodes", &Route::nodes)
+        .def_property_readonly("expected_leg_times", [](const Route& r) { return doubles(r.expected_leg_times); })
+        .def_readonly("time", &Route::time)
+        .def_readonly("score", &Route::score)
+        .def_readonly("budget", &Route::budget)
+        .def_readonly("cost", &Route::cost)
+        .def_readonly("shortest_time", &Route::shortest_time)
+        .def_readonly("solver", &Route::solver)
+        .def_property_readonly("solver_status", [](const Route& r) { return to_string(r.solver_status); })
+        .def_readonly("evaluations", &Route::evaluations)
+        .def_readonly("seed", &Route::seed)
+        .def_readonly("wall_time", &Route::wall_time)
+        .def_readonly("log", &Route::log)
+        .def("__repr__", [](const Route& r) {
+            return "Route(status='" + to_string(r.status) + "', nodes=" + std::to_string(r.nodes.size()) +
+                   ", time=" + std::to_string(r.time) + ", score=" + std::to_string(r.score) + ")";
+        });
+
+    m.def(
+        "_plan_route",
+        [](const OperatingGraph& graph, const RouteRequest& request, const RoutePlannerOptions& options) {
+            py::gil_scoped_release release;
+            return plan_route(graph, request, options);
+        },
+        py::arg("graph"), py::arg("request"), py::arg("options"));
+
+    m.def(
+        "expected_edge_times",
+        [](const OperatingGraph& graph, const Vehicle& vehicle, const std::string& cost_model,
+           std::shared_ptr<CurrentField> field, py::object delays) {
+            const Eigen::VectorXd d = delays.is_none() ? Eigen::VectorXd() : to_vector(delays, "delays");
+            const CostModel model = cost_model_from_string(cost_model);
+            Eigen::MatrixX2d times;
+            {
+                py::gil_scoped_release release;
+                times = expected_edge_times(graph, vehicle, model, field.get(), d);
+            }
+            return to_numpy(times);
+        },
+        py::arg("graph"), py::arg("vehicle"), py::kw_only(), py::arg("cost_model") = "physical",
+        py::arg("field") = nullptr, py::arg("delays") = py::none(),
+        "(m, 2) expected edge times t_ij: column 0 along edges[k], column 1 back (inf: the current wins)");
+
+    m.def(
+        "check_route",
+        [](const OperatingGraph& graph, py::object nodes, const RouteRequest& request) {
+            return check_route(graph, request, to_nodes(nodes, "nodes"));
+        },
+        py::arg("graph"), py::arg("nodes"), py::arg("request"),
+        "'' when the walk is a valid route for the request, else why not");
+    m.def("route_time_fit_cost", &route_time_fit_cost, py::arg("route_time"), py::arg("battery_time"),
+          "The paper's eq. 8: |T_R - T_tau| * max(0, T_R / T_tau)");
+}

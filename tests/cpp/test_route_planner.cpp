@@ -1,0 +1,269 @@
+// The route planner: validity on many random graphs, exact optima by brute force, the paper's
+// time_fit cost by hand, determinism, re-planning entry points, round trips and bad input.
+#include <auvplan/route_planner.hpp>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+#include <set>
+
+using namespace auvplan;
+
+namespace {
+RouteRequest request_for(const OperatingGraph& g, int start, int target, double budget) {
+    RouteRequest r;
+    r.start = start;
+    r.target = target;
+    r.budget = budget;
+    r.edge_times = expected_edge_times(g, Vehicle::unconstrained(1.0), CostModel::Paper);
+    return r;
+}
+
+RoutePlannerOptions seeded(std::uint64_t seed, const std::string& solver = "foa+ls") {
+    RoutePlannerOptions o;
+    o.solver = solver;
+    o.settings.set_seed(seed);
+    return o;
+}
+
+/// Every edge-simple walk start -> target within the budget: the best score and, at that score,
+/// the least time.
+std::pair<double, double> brute_force(const OperatingGraph& g, const RouteRequest& r) {
+    std::vector<char> used(static_cast<std::size_t>(g.n_edges()), 0);
+    for (int e : r.removed_edges) used[static_cast<std::size_t>(e)] = 1;
+    std::vector<int> count(static_cast<std::size_t>(g.n_nodes()), 0);
+    std::vector<char> collected(static_cast<std::size_t>(g.n_nodes()), 0);
+    for (int c : r.collected) collected[static_cast<std::size_t>(c)] = 1;
+    double best_score = -1.0, best_time = 0.0;
+    std::function<void(int, double, double)> walk = [&](int u, double time, double score) {
+        if (u == r.target && (score > best_score + 1e-9 || (std::abs(score - best_score) <= 1e-9 && time < best_time))) {
+            best_score = score;
+            best_time = time;
+        }
+        for (int v : g.neighbors(u)) {
+            const int e = g.edge_index(u, v);
+            if (used[static_cast<std::size_t>(e)]) continue;
+            const double t = r.edge_times(e, g.edges()(e, 0) == u ? 0 : 1);
+            if (time + t > r.budget * (1 + 1e-12)) continue;
+            used[static_cast<std::size_t>(e)] = 1;
+            const bool fresh = count[static_cast<std::size_t>(v)]++ == 0 && !collected[static_cast<std::size_t>(v)];
+            walk(v, time + t, score + (fresh ? g.scores()(v) : 0.0));
+            --count[static_cast<std::size_t>(v)];
+            used[static_cast<std::size_t>(e)] = 0;
+        }
+    };
+    ++count[static_cast<std::size_t>(r.start)];
+    walk(r.start, 0.0, collected[static_cast<std::size_t>(r.start)] ? 0.0 : g.scores()(r.start));
+    return {best_score, best_time};
+}
+
+void expect_valid(const OperatingGraph& g, const RouteRequest& r, const Route& route) {
+    ASSERT_EQ(route.status, RouteStatus::Feasible) << route.message;
+    EXPECT_EQ(check_route(g, r, route.nodes), "");
+    ASSERT_EQ(route.expected_leg_times.size() + 1, route.nodes.size());
+    double sum = 0.0;
+    for (double t : route.expected_leg_times) sum += t;
+    EXPECT_NEAR(route.time, sum, 1e-9 * std::max(1.0, sum));
+    EXPECT_LE(route.time, r.budget * (1 + 1e-9));
+    std::set<int> distinct(route.nodes.begin(), route.nodes.end());
+    double score = 0.0;
+    for (int v : distinct)
+        if (std::find(r.collected.begin(), r.collected.end(), v) == r.collected.end()) score += g.scores()(v);
+    EXPECT_NEAR(route.score, score, 1e-9);
+}
+}  // namespace
+
+TEST(RoutePlanner, EveryRouteIsValidOnRandomGraphs) {
+    for (std::uint64_t seed = 0; seed < 25; ++seed) {
+        RandomGraphOptions go;
+        go.n_nodes = 10 + static_cast<int>(seed % 5) * 8;
+        go.k_nearest = 2 + static_cast<int>(seed % 3);
+        go.seed = seed;
+        const OperatingGraph g = OperatingGraph::random(go);
+        const int target = static_cast<int>(seed * 7 % static_cast<std::uint64_t>(go.n_nodes));
+        RouteRequest r = request_for(g, 0, target, 0.0);
+        const double shortest = g.shortest_times(0, g.edge_time_table(r.edge_times))[static_cast<std::size_t>(target)];
+        for (double factor : {0.5, 1.0, 1.5, 3.0, 8.0}) {
+            r.budget = shortest * factor + (target == 0 ? 2000.0 * factor : 0.0);
+            for (const char* solver : {"foa+ls", "foa", "nlopt:GN_CRS2_LM"}) {
+                const Route route = plan_route(g, r, seeded(seed, solver));
+                SCOPED_TRACE(std::string(solver) + " seed " + std::to_string(seed) + " factor " + std::to_string(factor));
+                if (r.budget < shortest * (1 - 1e-12)) {
+                    EXPECT_EQ(route.status, RouteStatus::Infeasible);
+                    EXPECT_TRUE(route.nodes.empty());
+                    EXPECT_FALSE(route.message.empty());
+                } else {
+                    expect_valid(g, r, route);
+                }
+            }
+        }
+    }
+}
+
+TEST(RoutePlanner, ExactOptimumOnSmallGraphs) {
+    for (std::uint64_t seed = 0; seed < 12; ++seed) {
+        RandomGraphOptions go;
+        go.n_nodes = 8;
+        go.k_nearest = 3;
+        go.seed = 100 + seed;
+        Eigen::VectorXd scores(8);
+        for (int i = 0; i < 8; ++i) scores(i) = 1 + (i * 7 + static_cast<int>(seed)) % 5;
+        const OperatingGraph base = OperatingGraph::random(go);
+        const OperatingGraph g(base.positions(), base.edges(), scores);
+        RouteRequest r = request_for(g, 0, 5, 0.0);
+        const double shortest = g.shortest_times(0, g.edge_time_table(r.edge_times))[5];
+        for (double factor : {1.2, 2.0, 3.5}) {
+            r.budget = shortest * factor;
+            const auto [score, time] = brute_force(g, r);
+            const Route route = plan_route(g, r, seeded(seed));
+            expect_valid(g, r, route);
+            EXPECT_NEAR(route.score, score, 1e-9) << "seed " << seed << " factor " << factor;
+            EXPECT_LE(route.time, time * (1 + 1e-9) + 1e-9) << "ties go to the shorter time";
+        }
+    }
+}
+
+TEST(RoutePlanner, TimeFitCostByHand) {
+    // A square 0-1-2-3-0 with a diagonal 0-2; unit-speed times are the lengths.
+    Eigen::MatrixX3d p(4, 3);
+    p << 0, 0, 0, 3, 0, 0, 3, 4, 0, 0, 4, 0;
+    Eigen::MatrixX2i e(5, 2);
+    e << 0, 1, 1, 2, 2, 3, 3, 0, 0, 2;
+    const OperatingGraph g(p, e);
+    RouteRequest r = request_for(g, 0, 2, 12.0);
+    // The paper's eq. 8 as written: |T_R - T_τ| · max(0, T_R / T_τ).
+    EXPECT_DOUBLE_EQ(route_time_fit_cost(7.0, 12.0), 5.0 * 7.0 / 12.0);
+    EXPECT_DOUBLE_EQ(route_time_fit_cost(12.0, 12.0), 0.0);
+    EXPECT_DOUBLE_EQ(route_time_fit_cost(15.0, 12.0), 3.0 * 15.0 / 12.0);
+    RoutePlannerOptions o;
+    o.objective = RouteObjective::TimeFit;
+    const Route route = plan_route(g, r, o);
+    expect_valid(g, r, route);
+    // Routes 0-2 (5 s), 0-1-2 or 0-3-2 (7 s), 0-2-... cannot end at 2 without an edge twice but
+    // 0-1-2-0-3-2? uses 0-2 and 2-... : 0-1-2-0 (12 s) then 0-3-2 exceeds. The closest fit from
+    // below is 0-3-2-1-0-2? (4+3+4+3+5 = 19 > 12). So 7 s is the best fit: cost 5 · 7/12.
+    EXPECT_NEAR(route.time, 7.0, 1e-12);
+    EXPECT_NEAR(route.cost, 5.0 * 7.0 / 12.0, 1e-12);
+    r.budget = 19.0;
+    const Route full = plan_route(g, r, o);
+    expect_valid(g, r, full);
+    EXPECT_NEAR(full.time, 19.0, 1e-12);  // 0-1-2-3-0-2 fills the battery exactly
+    EXPECT_NEAR(full.cost, 0.0, 1e-12);
+}
+
+TEST(RoutePlanner, SameSeedSameRoute) {
+    RandomGraphOptions go;
+    go.n_nodes = 60;
+    go.seed = 3;
+    const OperatingGraph g = OperatingGraph::random(go);
+    const RouteRequest r = request_for(g, 0, 30, 30000.0);
+    for (const char* solver : {"foa+ls", "foa", "nlopt:GN_ISRES"}) {
+        const Route a = plan_route(g, r, seeded(4, solver)), b = plan_route(g, r, seeded(4, solver));
+        EXPECT_EQ(a.nodes, b.nodes) << solver;
+        EXPECT_EQ(a.log.best, b.log.best) << solver;
+    }
+}
+
+TEST(RoutePlanner, ReplanningFromAnyNodeWithRemovedEdgesAndCollectedNodes) {
+    RandomGraphOptions go;
+    go.n_nodes = 40;
+    go.seed = 8;
+    const OperatingGraph g = OperatingGraph::random(go);
+    RouteRequest r = request_for(g, 0, 39, 40000.0);
+    const Route first = plan_route(g, r);
+    expect_valid(g, r, first);
+    ASSERT_GE(first.nodes.size(), 4u);
+    // Fly two legs, then re-plan from there with what is left.
+    RouteRequest again = r;
+    again.start = first.nodes[2];
+    again.budget = r.budget - first.expected_leg_times[0] - first.expected_leg_times[1];
+    again.removed_edges = {g.edge_index(first.nodes[0], first.nodes[1]), g.edge_index(first.nodes[1], first.nodes[2])};
+    again.collected = {first.nodes[0], first.nodes[1], first.nodes[2]};
+    const Route rest = plan_route(g, again);
+    expect_valid(g, again, rest);
+    for (int e : again.removed_edges)
+        for (std::size_t k = 0; k + 1 < rest.nodes.size(); ++k) EXPECT_NE(g.edge_index(rest.nodes[k], rest.nodes[k + 1]), e);
+    EXPECT_NEAR(rest.score + 3.0, first.score, first.score);  // the collected three are not counted again
+    const auto [score, time] = std::pair<double, double>{rest.score, rest.time};
+    EXPECT_GE(score, 0.0);
+    EXPECT_LE(time, again.budget);
+}
+
+TEST(RoutePlanner, RoundTripIsPlannedLikeAnyRoute) {
+    RandomGraphOptions go;
+    go.n_nodes = 30;
+    go.seed = 2;
+    const OperatingGraph g = OperatingGraph::random(go);
+    const RouteRequest r = request_for(g, 5, 5, 25000.0);
+    const Route route = plan_route(g, r);
+    expect_valid(g, r, route);
+    EXPECT_GT(route.nodes.size(), 3u);
+    EXPECT_EQ(route.nodes.front(), 5);
+    EXPECT_EQ(route.nodes.back(), 5);
+}
+
+TEST(RoutePlanner, CutOffTargetIsInfeasibleNotACrash) {
+    // Two components: 0-1 and 2-3.
+    Eigen::MatrixX3d p(4, 3);
+    p << 0, 0, 0, 1, 0, 0, 5, 0, 0, 6, 0, 0;
+    Eigen::MatrixX2i e(2, 2);
+    e << 0, 1, 2, 3;
+    const OperatingGraph g(p, e);
+    const RouteRequest r = request_for(g, 0, 3, 100.0);
+    const Route route = plan_route(g, r);
+    EXPECT_EQ(route.status, RouteStatus::Infeasible);
+    EXPECT_TRUE(route.nodes.empty());
+    EXPECT_NE(route.message.find("cannot be reached"), std::string::npos) << route.message;
+    // A one-way current: an edge that cannot be flown in one direction is an inf time.
+    RouteRequest one_way = request_for(g, 1, 0, 100.0);
+    one_way.edge_times(0, 1) = std::numeric_limits<double>::infinity();
+    EXPECT_EQ(plan_route(g, one_way).status, RouteStatus::Infeasible);
+}
+
+TEST(RoutePlanner, RejectsBadInput) {
+    RandomGraphOptions go;
+    go.n_nodes = 10;
+    const OperatingGraph g = OperatingGraph::random(go);
+    auto bad = [&](auto edit, const std::string& name) {
+        RouteRequest r = request_for(g, 0, 9, 1e5);
+        edit(r);
+        try {
+            plan_route(g, r);
+            ADD_FAILURE() << "no error for " << name;
+        } catch (const std::invalid_argument& e) {
+            EXPECT_NE(std::string(e.what()).find(name), std::string::npos) << e.what();
+        }
+    };
+    bad([](RouteRequest& r) { r.start = 10; }, "start");
+    bad([](RouteRequest& r) { r.target = -1; }, "target");
+    bad([](RouteRequest& r) { r.budget = -1.0; }, "budget");
+    bad([](RouteRequest& r) { r.budget = NAN; }, "budget");
+    bad([](RouteRequest& r) { r.edge_times.conservativeResize(3, 2); }, "edge_times");
+    bad([](RouteRequest& r) { r.edge_times(0, 0) = -2.0; }, "edge_times[0][0]");
+    bad([](RouteRequest& r) { r.removed_edges = {999}; }, "removed_edges");
+    bad([](RouteRequest& r) { r.collected = {-3}; }, "collected");
+    RoutePlannerOptions o;
+    o.solver = "tabu";
+    EXPECT_THROW(RoutePlanner{o}, std::invalid_argument);
+    EXPECT_THROW(route_objective_from_string("fastest"), std::invalid_argument);
+    EXPECT_THROW(expected_edge_times(g, Vehicle::paper(), CostModel::Physical), std::invalid_argument);  // no field
+}
+
+TEST(RoutePlanner, PhysicalEdgeTimesDependOnDirection) {
+    RandomGraphOptions go;
+    go.n_nodes = 12;
+    const OperatingGraph g = OperatingGraph::random(go);
+    const UniformCurrentField field(1.0, 0.0);
+    const Eigen::MatrixX2d t = expected_edge_times(g, Vehicle::paper(), CostModel::Physical, &field);
+    const Eigen::MatrixX2d still = expected_edge_times(g, Vehicle::paper(), CostModel::Paper);
+    int differ = 0;
+    for (int k = 0; k < g.n_edges(); ++k) {
+        const Eigen::Vector3d d = g.position(g.edges()(k, 1)) - g.position(g.edges()(k, 0));
+        if (std::abs(d.x()) > 1.0) {
+            EXPECT_EQ(d.x() > 0, t(k, 0) < t(k, 1));  // downstream is faster
+            ++differ;
+        }
+        EXPECT_NEAR(still(k, 0), d.norm() / Vehicle::paper().speed, 1e-9);
+    }
+    EXPECT_GT(differ, 0);
+}
