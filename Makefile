@@ -52,6 +52,7 @@ bench: python
 	$(VENV)/bin/python -m pip install -q ".[bench]"
 	$(VENV)/bin/python benchmarks/optimizers.py
 	$(VENV)/bin/python benchmarks/local_paths.py
+	$(VENV)/bin/python benchmarks/routes.py
 
 clean:
 	rm -rf build $(VENV)

@@ -1,6 +1,7 @@
 #include "auvplan/route_planner.hpp"
 
 #include <chrono>
+#include <functional>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -156,6 +157,11 @@ Route RoutePlanner::plan(const OperatingGraph& graph, const RouteRequest& reques
         // Iterated local search: from the FOA's best and from fresh random decodes, the kicks
         // shared between the chains, the best chain's result kept.
         const int chains = std::max(1, std::min(o.restarts + 1, o.kicks));
+        // settings.foa.time_limit bounds the whole call: the kicks stop when it has run out.
+        const double limit = o.settings.foa.time_limit;
+        const std::function<bool()> out_of_time = [&] {
+            return std::chrono::duration<double>(std::chrono::steady_clock::now() - clock_start).count() >= limit;
+        };
         detail::Rng rng(o.settings.foa.seed ^ 0x5851f42d4c957f2dULL);
         for (int c = 0; c < chains; ++c) {
             detail::Walk w = best;
@@ -164,7 +170,7 @@ Route RoutePlanner::plan(const OperatingGraph& graph, const RouteRequest& reques
                 for (Eigen::Index k = 0; k < priority.size(); ++k) priority(k) = rng.uniform01();
                 w = context.decode(priority);
             }
-            context.perturb_and_improve(w, o.kicks / chains, rng.next());
+            context.perturb_and_improve(w, o.kicks / chains, rng.next(), out_of_time);
             if (c == 0 || context.better(w, best)) best = w;
         }
     }

@@ -16,8 +16,10 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kSlack = 1e-12;
 /// Up to this many reachable nodes the local search tries every node at every position; above
 /// it, each node only next to its kNear nearest (a full scan costs O(nodes x stops) per move).
-constexpr std::size_t kFullScan = 300;
+constexpr std::size_t kFullScan = 120;
 constexpr std::size_t kNear = 16;
+/// The iterated local search stops after this many kicks without a better route.
+constexpr int kPatience = 120;
 
 /// The k nearest other points (by horizontal distance) of each point, through a uniform grid.
 std::vector<std::vector<int>> nearest(const std::vector<Eigen::Vector2d>& pts, std::size_t k) {
@@ -370,17 +372,33 @@ void RouteContext::improve(Walk& walk, int rounds, double detour_exponent, const
                 return node_marks_[static_cast<std::size_t>(v)] != mark && (!by_score || score_[static_cast<std::size_t>(v)] > 0.0);
             };
             if (near_.empty()) {
-                // Every node at every position.
-                for (int v : reachable_) {
-                    if (!wanted(v)) continue;
-                    double best = kInf;
-                    std::size_t at = 0;
-                    for (std::size_t p = 0; p + 1 < stops.size(); ++p) {
-                        const double d = detour(stops[p], v, stops[p + 1]);
-                        if (d < best) { best = d; at = p; }
+                // Every node at every position: position by position over the rows, which are
+                // looked up once per position.
+                std::vector<int> pool;
+                for (int v : reachable_)
+                    if (wanted(v)) {
+                        pool.push_back(v);
+                        best_detour_[static_cast<std::size_t>(v)] = kInf;
                     }
-                    consider(v, best, at);
+                for (std::size_t p = 0; p + 1 < stops.size(); ++p) {
+                    if (stops[p] == stops[p + 1]) continue;
+                    const double* from = forward(stops[p]).time.data();
+                    const double* to = reverse(stops[p + 1]).time.data();
+                    const double direct = from[stops[p + 1]];
+                    for (int v : pool) {
+                        const auto sv = static_cast<std::size_t>(v);
+                        const double d = from[sv] + to[sv] - direct;
+                        if (d < best_detour_[sv]) {
+                            best_detour_[sv] = d;
+                            best_position_[sv] = p;
+                        }
+                    }
                 }
+                if (stops.size() == 2 && stops[0] == stops[1])  // an empty round trip: out and back
+                    for (int v : pool)
+                        best_detour_[static_cast<std::size_t>(v)] = detour(stops[0], v, stops[1]), best_position_[static_cast<std::size_t>(v)] = 0;
+                for (int v : pool)
+                    consider(v, best_detour_[static_cast<std::size_t>(v)], best_position_[static_cast<std::size_t>(v)]);
             } else {
                 // Large graphs: a node is tried only next to the stops it is among the nearest of.
                 const int seen = next_mark(scratch_marks_, scratch_mark_);
@@ -546,11 +564,14 @@ void RouteContext::improve(Walk& walk, int rounds, double detour_exponent, const
     walk = cur;
 }
 
-void RouteContext::perturb_and_improve(Walk& walk, int kicks, std::uint64_t seed) const {
+void RouteContext::perturb_and_improve(Walk& walk, int kicks, std::uint64_t seed,
+                                       const std::function<bool()>& out_of_time) const {
     improve(walk, -1);
     Rng rng(seed);
     Walk current = walk, trial;
+    int last_gain = 0;
     for (int kick = 0; kick < kicks; ++kick) {
+        if (out_of_time && out_of_time()) break;
         std::vector<int> stops = stops_of(current);
         const std::vector<int> before = stops;
         const std::size_t interior = stops.size() - 2;
@@ -576,8 +597,13 @@ void RouteContext::perturb_and_improve(Walk& walk, int kicks, std::uint64_t seed
         // Walk on from a result that is better than the current one, or now and then from any
         // result (so the search leaves a local optimum); fall back to the best after a streak.
         if (better(trial, current) || rng.uniform01() < 0.1) current = trial;
-        if (better(current, walk)) walk = current;
-        else if (kick % 20 == 19) current = walk;
+        if (better(current, walk)) {
+            walk = current;
+            last_gain = kick;
+        } else if (kick % 20 == 19) {
+            current = walk;
+        }
+        if (kick - last_gain >= kPatience) break;  // stagnant: more kicks rarely pay
     }
 }
 

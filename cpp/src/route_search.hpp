@@ -2,6 +2,7 @@
 // Internals of the route planner: the request's graph as directed adjacency, shortest-path rows
 // (computed on demand and kept), the priority-vector decoder and the local search. Not public.
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -49,7 +50,9 @@ public:
 
     /// Iterated local search from a walk: `kicks` times, remove one to three random stops from
     /// the best walk so far, search fully, keep the result when better. Deterministic per seed.
-    void perturb_and_improve(Walk& walk, int kicks, std::uint64_t seed) const;
+    /// out_of_time, when given, is asked before each kick.
+    void perturb_and_improve(Walk& walk, int kicks, std::uint64_t seed,
+                             const std::function<bool()>& out_of_time = nullptr) const;
 
     /// Lexicographic objective key: lower is better.
     bool better(const Walk& a, const Walk& b) const;

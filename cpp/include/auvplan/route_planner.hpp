@@ -60,8 +60,8 @@ struct RoutePlannerOptions {
     /// settings.foa.iterations, which is the plain FOA's), local search passes per decoded route,
     /// and the iterated local search that follows: kicks (one to 15 % of the stops removed, then
     /// a full local search) shared by the chain from the FOA's best and `restarts` chains from
-    /// random routes.
-    int memetic_iterations = 10;
+    /// random routes; a chain stops early after 120 kicks without a better route.
+    int memetic_iterations = 6;
     int local_search_rounds = 2;
     int kicks = 400;
     /// Further iterated-local-search chains from random routes, sharing the kicks ("foa+ls").
