@@ -441,7 +441,9 @@ void RouteContext::improve(Walk& walk, int rounds, double detour_exponent, const
         const std::size_t k = stops.size();
         if (k < 4) return false;
         std::vector<double> fwd(k - 1), bwd(k - 1), fwd_sum(k, 0.0), bwd_sum(k, 0.0);
+        std::vector<const double*> row(k);  // forward rows of the stops, looked up once
         auto prices = [&] {
+            for (std::size_t p = 0; p < k; ++p) row[p] = forward(stops[p]).time.data();
             for (std::size_t p = 0; p + 1 < k; ++p) {
                 fwd[p] = leg_time(stops[p], stops[p + 1]);
                 bwd[p] = leg_time(stops[p + 1], stops[p]);
@@ -449,12 +451,12 @@ void RouteContext::improve(Walk& walk, int rounds, double detour_exponent, const
                 bwd_sum[p + 1] = bwd_sum[p] + bwd[p];
             }
         };
+        auto leg = [&](std::size_t a, std::size_t b) { return stops[a] == stops[b] ? 0.0 : row[a][stops[b]]; };
         prices();
         for (std::size_t i = 1; i + 2 < k; ++i)
             for (std::size_t j = i + 1; j + 1 < k; ++j) {
                 const double before = fwd[i - 1] + fwd[j] + (fwd_sum[j] - fwd_sum[i]);
-                const double after = leg_time(stops[i - 1], stops[j]) + leg_time(stops[i], stops[j + 1]) +
-                                     (bwd_sum[j] - bwd_sum[i]);
+                const double after = leg(i - 1, j) + leg(i, j + 1) + (bwd_sum[j] - bwd_sum[i]);
                 if (after < before - 1e-12 * budget_) {
                     std::vector<int> candidate = stops;
                     std::reverse(candidate.begin() + static_cast<std::ptrdiff_t>(i),
@@ -508,18 +510,22 @@ void RouteContext::improve(Walk& walk, int rounds, double detour_exponent, const
             const int u = stops[p];
             const double saving = leg_time(stops[p - 1], u) + leg_time(u, stops[p + 1]) -
                                   leg_time(stops[p - 1], stops[p + 1]);
-            std::vector<int> rest = stops;
-            rest.erase(rest.begin() + static_cast<std::ptrdiff_t>(p));
+            // Positions between stops q and q + 1 of the route without u (neither of them u).
+            const double* to_u = reverse(u).time.data();
+            const double* from_u = forward(u).time.data();
             double best = saving - 1e-12 * budget_;
-            std::size_t at = 0;
-            for (std::size_t q = 0; q + 1 < rest.size(); ++q) {
-                if (q + 1 == p) continue;  // its own place
-                const double d = detour(rest[q], u, rest[q + 1]);
+            std::size_t at = 0;  // insert before stops[at] of the current stops
+            for (std::size_t q = 0; q + 1 < stops.size(); ++q) {
+                if (q + 1 == p || q == p) continue;
+                const int a = stops[q], b = stops[q + 1];
+                const double d = to_u[a] + from_u[b] - leg_time(a, b);
                 if (d < best) { best = d; at = q + 1; }
             }
             if (at == 0) continue;
-            rest.insert(rest.begin() + static_cast<std::ptrdiff_t>(at), u);
-            if (try_stops(rest)) any = true;
+            std::vector<int> moved = stops;
+            moved.erase(moved.begin() + static_cast<std::ptrdiff_t>(p));
+            moved.insert(moved.begin() + static_cast<std::ptrdiff_t>(at > p ? at - 1 : at), u);
+            if (try_stops(moved)) any = true;
         }
         return any;
     };
