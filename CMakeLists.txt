@@ -39,6 +39,7 @@ add_library(auvplan
   cpp/src/graph.cpp
   cpp/src/kinematics.cpp
   cpp/src/local_planner.cpp
+  cpp/src/mission.cpp
   cpp/src/nlopt_solver.cpp
   cpp/src/optimizer.cpp
   cpp/src/path_problem.cpp

@@ -9,6 +9,7 @@ pybind11_add_module(_core MODULE
   bind_graph.cpp
   bind_kinematics.cpp
   bind_local_planner.cpp
+  bind_mission.cpp
   bind_optimizer.cpp
   bind_reference_planner.cpp
   bind_route_planner.cpp

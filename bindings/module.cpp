@@ -16,6 +16,7 @@ void bind_optimizer(py::module_& m);
 void bind_reference_planner(py::module_& m);
 void bind_local_planner(py::module_& m);
 void bind_route_planner(py::module_& m);
+void bind_mission(py::module_& m);
 void bind_zermelo(py::module_& m);
 
 PYBIND11_MODULE(_core, m) {
@@ -32,5 +33,6 @@ PYBIND11_MODULE(_core, m) {
     bind_reference_planner(m);
     bind_local_planner(m);
     bind_route_planner(m);
+    bind_mission(m);
     bind_zermelo(m);
 }

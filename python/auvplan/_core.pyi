@@ -402,3 +402,62 @@ def expected_edge_times(
 ) -> FloatArray: ...
 def check_route(graph: OperatingGraph, nodes: Sequence[int], request: RouteRequest) -> str: ...
 def route_time_fit_cost(route_time: float, battery_time: float) -> float: ...
+
+class MissionOptions:
+    route: RoutePlannerOptions
+    path: LocalPathOptions
+    edge_cost_model: str
+    policy: str
+    reserve: float
+    early_gain: float
+    charge_compute_time: bool
+    def __init__(self) -> None: ...
+
+class LegRecord:
+    from_node: int
+    to_node: int
+    expected_time: float
+    actual_time: float
+    planned_time: float
+    start_time: float
+    compute_time: float
+    path_status: str
+    path: FloatArray
+
+class RerouteRecord:
+    at_node: int
+    reason: str
+    old_route: list[int]
+    new_route: list[int]
+    remaining_time: float
+    compute_time: float
+
+class MissionReport:
+    status: str
+    message: str
+    policy: str
+    legs: list[LegRecord]
+    reroutes: list[RerouteRecord]
+    visited: list[int]
+    first_route: list[int]
+    battery_time: float
+    route_time: float
+    remaining_time: float
+    route_compute_time: float
+    path_compute_time: float
+    compute_time: float
+    mission_cost: float
+    score: float
+
+class MissionSupervisor:
+    current_node: int
+    planned_route: list[int]
+    def __init__(
+        self, graph: OperatingGraph, field: CurrentField, vehicle: Vehicle, battery_time: float, start: int,
+        target: int, options: MissionOptions = ...,
+    ) -> None: ...
+    def done(self) -> bool: ...
+    def plan_next_leg(self) -> LocalPath: ...
+    def report_leg(self, measured_time: float) -> None: ...
+    def report(self) -> MissionReport: ...
+    def run(self, truth: CurrentField) -> MissionReport: ...

@@ -7,6 +7,7 @@
 #include "auvplan/graph.hpp"
 #include "auvplan/kinematics.hpp"
 #include "auvplan/local_planner.hpp"
+#include "auvplan/mission.hpp"
 #include "auvplan/nlopt_solver.hpp"
 #include "auvplan/optimizer.hpp"
 #include "auvplan/path_problem.hpp"

@@ -1,0 +1,90 @@
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include "auvplan/mission.hpp"
+#include "convert.hpp"
+
+namespace py = pybind11;
+using namespace auvplan;
+using namespace auvplan::glue;
+
+void bind_mission(py::module_& m) {
+    py::class_<MissionOptions>(m, "MissionOptions")
+        .def(py::init<>())
+        .def_readwrite("route", &MissionOptions::route)
+        .def_readwrite("path", &MissionOptions::path)
+        .def_property(
+            "edge_cost_model", [](const MissionOptions& o) { return to_string(o.edge_cost_model); },
+            [](MissionOptions& o, const std::string& name) { o.edge_cost_model = cost_model_from_string(name); })
+        .def_property(
+            "policy", [](const MissionOptions& o) { return to_string(o.policy); },
+            [](MissionOptions& o, const std::string& name) { o.policy = reroute_policy_from_string(name); })
+        .def_readwrite("reserve", &MissionOptions::reserve)
+        .def_readwrite("early_gain", &MissionOptions::early_gain)
+        .def_readwrite("charge_compute_time", &MissionOptions::charge_compute_time);
+
+    py::class_<LegRecord>(m, "LegRecord", "One flown leg")
+        .def_readonly("from_node", &LegRecord::from)
+        .def_readonly("to_node", &LegRecord::to)
+        .def_readonly("expected_time", &LegRecord::expected_time)
+        .def_readonly("actual_time", &LegRecord::actual_time)
+        .def_readonly("planned_time", &LegRecord::planned_time)
+        .def_readonly("start_time", &LegRecord::start_time)
+        .def_readonly("compute_time", &LegRecord::compute_time)
+        .def_property_readonly("path_status", [](const LegRecord& l) { return to_string(l.path_status); })
+        .def_property_readonly("path", [](const LegRecord& l) { return to_numpy(l.path); });
+
+    py::class_<RerouteRecord>(m, "RerouteRecord", "One re-route: where, why, old and new route")
+        .def_readonly("at_node", &RerouteRecord::at_node)
+        .def_readonly("reason", &RerouteRecord::reason)
+        .def_readonly("old_route", &RerouteRecord::old_route)
+        .def_readonly("new_route", &RerouteRecord::new_route)
+        .def_readonly("remaining_time", &RerouteRecord::remaining_time)
+        .def_readonly("compute_time", &RerouteRecord::compute_time);
+
+    py::class_<MissionReport>(m, "MissionReport")
+        .def_property_readonly("status", [](const MissionReport& r) { return to_string(r.status); })
+        .def_readonly("message", &MissionReport::message)
+        .def_property_readonly("policy", [](const MissionReport& r) { return to_string(r.policy); })
+        .def_readonly("legs", &MissionReport::legs)
+        .def_readonly("reroutes", &MissionReport::reroutes)
+        .def_readonly("visited", &MissionReport::visited)
+        .def_readonly("first_route", &MissionReport::first_route)
+        .def_readonly("battery_time", &MissionReport::battery_time)
+        .def_readonly("route_time", &MissionReport::route_time)
+        .def_readonly("remaining_time", &MissionReport::remaining_time)
+        .def_readonly("route_compute_time", &MissionReport::route_compute_time)
+        .def_readonly("path_compute_time", &MissionReport::path_compute_time)
+        .def_readonly("compute_time", &MissionReport::compute_time)
+        .def_readonly("mission_cost", &MissionReport::mission_cost)
+        .def_readonly("score", &MissionReport::score);
+
+    py::class_<MissionSupervisor>(m, "MissionSupervisor",
+                                  "Plans a route, plans and flies its legs, re-routes when a leg runs late")
+        .def(py::init([](const OperatingGraph& graph, const CurrentField& field, const Vehicle& vehicle,
+                         py::object battery_time, py::object start, py::object target, const MissionOptions& options) {
+                 const double battery = to_double(battery_time, "battery_time");
+                 const int s = static_cast<int>(to_long(start, "start")), t = static_cast<int>(to_long(target, "target"));
+                 py::gil_scoped_release release;
+                 return std::make_unique<MissionSupervisor>(graph, field, vehicle, battery, s, t, options);
+             }),
+             py::arg("graph"), py::arg("field"), py::arg("vehicle"), py::arg("battery_time"), py::arg("start"),
+             py::arg("target"), py::arg("options") = MissionOptions{}, py::keep_alive<1, 2>(), py::keep_alive<1, 3>())
+        .def("done", &MissionSupervisor::done)
+        .def_property_readonly("current_node", &MissionSupervisor::current_node)
+        .def_property_readonly("planned_route", &MissionSupervisor::planned_route)
+        .def("plan_next_leg", [](MissionSupervisor& s) {
+            py::gil_scoped_release release;
+            return s.plan_next_leg();
+        }, "The next leg's LocalPath (plan, then fly it and report_leg the measured time)")
+        .def("report_leg", [](MissionSupervisor& s, py::object measured) {
+            const double t = to_double(measured, "measured_time");
+            py::gil_scoped_release release;
+            s.report_leg(t);
+        }, py::arg("measured_time"))
+        .def("report", &MissionSupervisor::report)
+        .def("run", [](MissionSupervisor& s, const CurrentField& truth) {
+            py::gil_scoped_release release;
+            return s.run(truth);
+        }, py::arg("truth"), "Fly the whole mission through `truth` (simulated)");
+}

@@ -1,0 +1,137 @@
+#pragma once
+// The mission supervisor (paper Fig. 1, "shift control to the re-planner"): plan a route, plan and
+// fly its legs one by one, and re-route from the current node when a leg took longer than
+// expected. It can run a whole simulated mission, or be driven a leg at a time by vehicle
+// software that reports the leg time it measured.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "auvplan/current.hpp"
+#include "auvplan/graph.hpp"
+#include "auvplan/local_planner.hpp"
+#include "auvplan/route_planner.hpp"
+#include "auvplan/vehicle.hpp"
+
+namespace auvplan {
+
+/// When the supervisor re-plans.
+enum class ReroutePolicy {
+    Paper,    ///< only when a leg overran its expected time (T_℘ > t_ij), as in Fig. 1
+    Reserve,  ///< whenever the rest of the route no longer fits the remaining time minus a reserve,
+              ///< and when legs came in early by enough to buy more nodes
+};
+ReroutePolicy reroute_policy_from_string(const std::string& name);
+std::string to_string(ReroutePolicy policy);
+
+struct MissionOptions {
+    RoutePlannerOptions route;
+    LocalPathOptions path;
+    /// How the expected leg times t_ij are computed (physical: straight legs through the field).
+    CostModel edge_cost_model = CostModel::Physical;
+    ReroutePolicy policy = ReroutePolicy::Paper;
+    /// Reserve policy: seconds kept back from every re-plan's budget.
+    double reserve = 0.0;
+    /// Reserve policy: re-plan when legs came in early by at least this many seconds in total.
+    double early_gain = 300.0;
+    /// Charge the planners' compute time against the battery.
+    bool charge_compute_time = false;
+    void validate() const;
+};
+
+struct LegRecord {
+    int from = 0, to = 0;
+    double expected_time = 0.0;  ///< t_ij (s)
+    double actual_time = 0.0;    ///< T_℘ as flown (s)
+    double planned_time = 0.0;   ///< the local path's time in the planning field (s)
+    double start_time = 0.0;     ///< mission time when the leg began (s)
+    double compute_time = 0.0;   ///< local path planning wall time (s)
+    LocalPathStatus path_status = LocalPathStatus::Feasible;
+    Eigen::MatrixX3d path;       ///< the flown path's samples
+};
+
+struct RerouteRecord {
+    int at_node = 0;
+    std::string reason;
+    std::vector<int> old_route, new_route;  ///< from at_node on
+    double remaining_time = 0.0;            ///< budget given to the re-plan (s)
+    double compute_time = 0.0;              ///< s
+};
+
+enum class MissionStatus {
+    Completed,         ///< the target was reached within the battery
+    BatteryExhausted,  ///< the battery ran out (or no route fits the remaining time) before the target
+    InfeasibleStart,   ///< no route from the start fits the battery at all
+};
+std::string to_string(MissionStatus status);
+
+struct MissionReport {
+    MissionStatus status = MissionStatus::InfeasibleStart;
+    std::string message;
+    ReroutePolicy policy = ReroutePolicy::Paper;
+    std::vector<LegRecord> legs;
+    std::vector<RerouteRecord> reroutes;
+    std::vector<int> visited;       ///< nodes in the order reached, start first
+    std::vector<int> first_route;   ///< the route planned at the start
+    double battery_time = 0.0;      ///< T_τ (s)
+    double route_time = 0.0;        ///< Σ T_℘ flown (s)
+    double remaining_time = 0.0;    ///< battery left (s): T_τ - route time (- compute time when charged)
+    double route_compute_time = 0.0;  ///< s, initial plan and re-plans
+    double path_compute_time = 0.0;   ///< s
+    double compute_time = 0.0;        ///< s, both
+    double mission_cost = 0.0;      ///< eq. 8 on the flown time plus Σ compute time
+    double score = 0.0;             ///< the scores of the distinct nodes visited
+};
+
+class MissionSupervisor {
+public:
+    /// The supervisor plans in `planning_field`; graph and field must outlive it.
+    MissionSupervisor(const OperatingGraph& graph, const CurrentField& planning_field, const Vehicle& vehicle,
+                      double battery_time, int start, int target, MissionOptions options = {});
+
+    /// True when the target is reached or nothing more can be flown.
+    bool done() const;
+    /// The node the vehicle is at, and the route it follows from there on.
+    int current_node() const { return current_; }
+    const std::vector<int>& planned_route() const { return route_; }
+    /// The local path of the next leg (planned in the planning field, leaving at the current
+    /// mission time). Calling it again without report_leg re-plans the same leg.
+    const LocalPath& plan_next_leg();
+    /// The vehicle flew the next leg in `measured_time` seconds (plan_next_leg first). Re-routes
+    /// as the policy says.
+    void report_leg(double measured_time);
+    /// The report so far (final once done()).
+    MissionReport report() const;
+
+    /// A whole simulated mission: each leg's path is flown through `truth` (evaluate_path).
+    MissionReport run(const CurrentField& truth);
+
+private:
+    void replan(const std::string& reason);
+    void finish(MissionStatus status, const std::string& message);
+    double remaining() const;
+    double leg_expected_time(int from, int to) const;
+
+    const OperatingGraph& graph_;
+    const CurrentField& field_;
+    Vehicle vehicle_;
+    int start_, target_;
+    MissionOptions options_;
+    RoutePlanner route_planner_;
+    LocalPathPlanner path_planner_;
+    Eigen::MatrixX2d edge_times_;
+    std::vector<int> route_;  ///< from the current node to the target
+    std::size_t next_ = 0;    ///< index in route_ of the current node
+    int current_;
+    double clock_ = 0.0;      ///< mission time flown (s)
+    double early_ = 0.0;      ///< time gained on legs since the last re-plan (s)
+    std::vector<int> removed_;
+    bool has_path_ = false;
+    bool finished_ = false;
+    LocalPath next_path_;
+    MissionReport report_;
+};
+
+}  // namespace auvplan

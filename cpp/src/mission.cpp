@@ -1,0 +1,210 @@
+#include "auvplan/mission.hpp"
+
+#include <cmath>
+#include <set>
+#include <stdexcept>
+
+#include "auvplan/detail/check.hpp"
+#include "auvplan/error.hpp"
+
+namespace auvplan {
+
+ReroutePolicy reroute_policy_from_string(const std::string& name) {
+    if (name == "paper") return ReroutePolicy::Paper;
+    if (name == "reserve") return ReroutePolicy::Reserve;
+    detail::fail_argument("policy", "'" + name + "'", "unknown re-routing policy; known: 'paper', 'reserve'");
+}
+
+std::string to_string(ReroutePolicy policy) { return policy == ReroutePolicy::Paper ? "paper" : "reserve"; }
+
+std::string to_string(MissionStatus status) {
+    switch (status) {
+        case MissionStatus::Completed: return "completed";
+        case MissionStatus::BatteryExhausted: return "battery_exhausted";
+        case MissionStatus::InfeasibleStart: return "infeasible_start";
+    }
+    return "unknown";
+}
+
+void MissionOptions::validate() const {
+    route.validate();
+    path.validate();
+    detail::require_non_negative("reserve", reserve);
+    detail::require_non_negative("early_gain", early_gain);
+}
+
+MissionSupervisor::MissionSupervisor(const OperatingGraph& graph, const CurrentField& planning_field,
+                                     const Vehicle& vehicle, double battery_time, int start, int target,
+                                     MissionOptions options)
+    : graph_(graph),
+      field_(planning_field),
+      vehicle_(vehicle),
+      start_(start),
+      target_(target),
+      options_(std::move(options)),
+      route_planner_(options_.route),
+      path_planner_(options_.path),
+      current_(start) {
+    options_.validate();
+    vehicle_.validate();
+    detail::require_positive("battery_time", battery_time);
+    report_.battery_time = battery_time;
+    report_.policy = options_.policy;
+    report_.visited = {start};
+    edge_times_ = expected_edge_times(graph_, vehicle_, options_.edge_cost_model, &field_);
+    RouteRequest request;
+    request.start = start;
+    request.target = target;  // validated by the planner
+    request.budget = std::max(0.0, battery_time - (options_.policy == ReroutePolicy::Reserve ? options_.reserve : 0.0));
+    request.edge_times = edge_times_;
+    const Route route = route_planner_.plan(graph_, request);
+    report_.route_compute_time += route.wall_time;
+    if (route.status != RouteStatus::Feasible) {
+        report_.status = MissionStatus::InfeasibleStart;
+        report_.message = route.message;
+        finished_ = true;
+        return;
+    }
+    route_ = route.nodes;
+    report_.first_route = route.nodes;
+    if (route_.size() == 1) finish(MissionStatus::Completed, "");
+}
+
+bool MissionSupervisor::done() const { return finished_; }
+
+double MissionSupervisor::remaining() const {
+    return report_.battery_time - clock_ -
+           (options_.charge_compute_time ? report_.route_compute_time + report_.path_compute_time : 0.0);
+}
+
+double MissionSupervisor::leg_expected_time(int from, int to) const {
+    const int e = graph_.edge_index(from, to);
+    return edge_times_(e, graph_.edges()(e, 0) == from ? 0 : 1);
+}
+
+void MissionSupervisor::finish(MissionStatus status, const std::string& message) {
+    report_.status = status;
+    report_.message = message;
+    finished_ = true;
+}
+
+const LocalPath& MissionSupervisor::plan_next_leg() {
+    if (finished_) throw Error("MissionSupervisor::plan_next_leg: the mission is over (" + to_string(report_.status) + ")");
+    const int from = route_[next_], to = route_[next_ + 1];
+    LocalPathOptions o = options_.path;
+    o.problem.cost.start_time = clock_;
+    o.settings.set_seed(o.settings.foa.seed + report_.legs.size());  // each leg its own stream, reproducibly
+    next_path_ = LocalPathPlanner(o).plan(graph_.position(from), graph_.position(to), field_, vehicle_);
+    report_.path_compute_time += next_path_.wall_time;
+    has_path_ = true;
+    return next_path_;
+}
+
+void MissionSupervisor::report_leg(double measured_time) {
+    if (finished_) throw Error("MissionSupervisor::report_leg: the mission is over (" + to_string(report_.status) + ")");
+    if (!has_path_) throw Error("MissionSupervisor::report_leg: plan_next_leg() first");
+    if (std::isnan(measured_time) || measured_time < 0.0)
+        detail::fail_argument("measured_time", measured_time, "must be non-negative (inf: the leg could not be flown)");
+    const int from = route_[next_], to = route_[next_ + 1];
+    LegRecord leg;
+    leg.from = from;
+    leg.to = to;
+    leg.expected_time = leg_expected_time(from, to);
+    leg.actual_time = measured_time;
+    leg.planned_time = next_path_.travel_time;
+    leg.start_time = clock_;
+    leg.compute_time = next_path_.wall_time;
+    leg.path_status = next_path_.status;
+    leg.path = next_path_.points;
+    report_.legs.push_back(std::move(leg));
+    has_path_ = false;
+    clock_ += measured_time;
+    removed_.push_back(graph_.edge_index(from, to));
+    current_ = to;
+    ++next_;
+    report_.visited.push_back(to);
+
+    if (remaining() < 0.0) {
+        finish(MissionStatus::BatteryExhausted, std::isfinite(measured_time)
+                                                    ? "the battery ran out on the leg " + std::to_string(from) + " -> " +
+                                                          std::to_string(to)
+                                                    : "the leg " + std::to_string(from) + " -> " + std::to_string(to) +
+                                                          " could not be flown: the current beats the vehicle");
+        return;
+    }
+    if (current_ == target_ && next_ + 1 == route_.size()) {
+        finish(MissionStatus::Completed, "");
+        return;
+    }
+    const double expected = report_.legs.back().expected_time;
+    if (options_.policy == ReroutePolicy::Paper) {
+        if (measured_time > expected * (1 + 1e-12))
+            replan("the leg " + std::to_string(from) + " -> " + std::to_string(to) + " took " +
+                   detail::to_text(measured_time) + " s, expected " + detail::to_text(expected) + " s");
+        return;
+    }
+    // Reserve policy: the rest of the route must fit what is left minus the reserve.
+    double rest = 0.0;
+    for (std::size_t k = next_; k + 1 < route_.size(); ++k) rest += leg_expected_time(route_[k], route_[k + 1]);
+    early_ += expected - measured_time;
+    if (rest > remaining() - options_.reserve)
+        replan("the rest of the route (" + detail::to_text(rest) + " s) no longer fits the remaining " +
+               detail::to_text(remaining()) + " s less the " + detail::to_text(options_.reserve) + " s reserve");
+    else if (early_ >= options_.early_gain && early_ > 0.0)
+        replan("legs came in " + detail::to_text(early_) + " s early: time to buy more nodes");
+}
+
+void MissionSupervisor::replan(const std::string& reason) {
+    RouteRequest request;
+    request.start = current_;
+    request.target = target_;
+    const double reserve = options_.policy == ReroutePolicy::Reserve ? options_.reserve : 0.0;
+    request.budget = std::max(0.0, remaining() - reserve);
+    request.edge_times = edge_times_;
+    request.removed_edges = removed_;
+    request.collected = report_.visited;
+    const Route route = route_planner_.plan(graph_, request);
+    report_.route_compute_time += route.wall_time;
+    RerouteRecord record;
+    record.at_node = current_;
+    record.reason = reason;
+    record.old_route.assign(route_.begin() + static_cast<std::ptrdiff_t>(next_), route_.end());
+    record.remaining_time = request.budget;
+    record.compute_time = route.wall_time;
+    early_ = 0.0;
+    if (route.status != RouteStatus::Feasible) {
+        record.new_route.clear();
+        report_.reroutes.push_back(std::move(record));
+        finish(MissionStatus::BatteryExhausted, "no route to the target fits the remaining time: " + route.message);
+        return;
+    }
+    record.new_route = route.nodes;
+    report_.reroutes.push_back(std::move(record));
+    route_ = route.nodes;
+    next_ = 0;
+    if (route_.size() == 1) finish(MissionStatus::Completed, "");  // re-planned at the target
+}
+
+MissionReport MissionSupervisor::report() const {
+    MissionReport r = report_;
+    r.route_time = clock_;
+    r.remaining_time = remaining();
+    r.compute_time = r.route_compute_time + r.path_compute_time;
+    r.mission_cost = route_time_fit_cost(clock_, r.battery_time) + r.compute_time;
+    std::set<int> distinct(r.visited.begin(), r.visited.end());
+    r.score = 0.0;
+    for (int v : distinct) r.score += graph_.scores()(v);
+    return r;
+}
+
+MissionReport MissionSupervisor::run(const CurrentField& truth) {
+    while (!done()) {
+        const LocalPath& path = plan_next_leg();
+        PathCostOptions flown = options_.path.problem.cost;
+        flown.start_time = clock_;
+        report_leg(evaluate_path(path.points, truth, vehicle_, flown).travel_time);
+    }
+    return report();
+}
+
+}  // namespace auvplan

@@ -1,0 +1,158 @@
+// The mission supervisor: whole simulated missions, the step-by-step interface, re-routing
+// policies and their invariants.
+#include <auvplan/error.hpp>
+#include <auvplan/mission.hpp>
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace auvplan;
+
+namespace {
+struct Scenario {
+    OperatingGraph graph = OperatingGraph::random(RandomGraphOptions{});
+    LambVortexField field = [] {
+        LambVortexOptions o;
+        o.seed = 4;
+        o.peak_speed_ratio = 0.5;
+        return LambVortexField::random(o);
+    }();
+    Vehicle vehicle = Vehicle::paper();
+};
+
+MissionOptions quick() {
+    MissionOptions o;
+    o.path.settings.foa.iterations = 15;  // fast legs: these tests are about the supervisor
+    o.path.polish_evaluations = 100;
+    return o;
+}
+
+double expected_rest(const Scenario& s, const std::vector<int>& route, const MissionOptions& o) {
+    const Eigen::MatrixX2d t = expected_edge_times(s.graph, s.vehicle, o.edge_cost_model, &s.field);
+    double sum = 0.0;
+    for (std::size_t k = 0; k + 1 < route.size(); ++k) {
+        const int e = s.graph.edge_index(route[k], route[k + 1]);
+        sum += t(e, s.graph.edges()(e, 0) == route[k] ? 0 : 1);
+    }
+    return sum;
+}
+
+void expect_consistent(const MissionReport& r, int start) {
+    ASSERT_FALSE(r.visited.empty());
+    EXPECT_EQ(r.visited.front(), start);
+    ASSERT_EQ(r.visited.size(), r.legs.size() + 1);
+    double flown = 0.0;
+    for (std::size_t k = 0; k < r.legs.size(); ++k) {
+        EXPECT_EQ(r.legs[k].from, r.visited[k]);
+        EXPECT_EQ(r.legs[k].to, r.visited[k + 1]);
+        EXPECT_NEAR(r.legs[k].start_time, flown, 1e-9 * std::max(1.0, flown));
+        flown += r.legs[k].actual_time;
+    }
+    EXPECT_NEAR(r.route_time, flown, 1e-9 * std::max(1.0, flown));
+    EXPECT_NEAR(r.remaining_time, r.battery_time - r.route_time, 1e-9 * r.battery_time);
+    EXPECT_NEAR(r.compute_time, r.route_compute_time + r.path_compute_time, 1e-12);
+}
+}  // namespace
+
+TEST(Mission, PaperMissionCompletesWithinTheBattery) {
+    const Scenario s;
+    MissionSupervisor supervisor(s.graph, s.field, s.vehicle, 7200.0, 0, 39, quick());
+    const MissionReport r = supervisor.run(s.field);
+    EXPECT_EQ(r.status, MissionStatus::Completed) << r.message;
+    expect_consistent(r, 0);
+    EXPECT_EQ(r.visited.back(), 39);
+    EXPECT_GE(r.remaining_time, 0.0);
+    EXPECT_LE(r.route_time, 7200.0);
+    EXPECT_EQ(r.first_route.front(), 0);
+    EXPECT_GT(r.legs.size(), 3u);
+    // Paper policy: a re-route follows exactly the legs that overran.
+    std::size_t overruns = 0;
+    for (const LegRecord& leg : r.legs)
+        if (leg.actual_time > leg.expected_time * (1 + 1e-12) && leg.to != 39) ++overruns;
+    EXPECT_EQ(r.reroutes.size(), overruns);
+    EXPECT_NEAR(r.mission_cost, route_time_fit_cost(r.route_time, 7200.0) + r.compute_time, 1e-9);
+}
+
+TEST(Mission, StepByStepWithMeasuredTimes) {
+    const Scenario s;
+    const MissionOptions o = quick();
+    MissionSupervisor supervisor(s.graph, s.field, s.vehicle, 7200.0, 0, 39, o);
+    ASSERT_FALSE(supervisor.done());
+    const std::vector<int> first = supervisor.planned_route();
+    const LocalPath& leg = supervisor.plan_next_leg();
+    EXPECT_EQ(leg.points.row(0).transpose(), s.graph.position(first[0]));
+    // The vehicle reports a leg 30 % slower than expected: re-route from where it is.
+    const double expected = expected_rest(s, {first[0], first[1]}, o);
+    supervisor.report_leg(1.3 * expected);
+    const MissionReport r = supervisor.report();
+    ASSERT_EQ(r.reroutes.size(), 1u);
+    EXPECT_EQ(r.reroutes[0].at_node, first[1]);
+    EXPECT_NEAR(r.reroutes[0].remaining_time, 7200.0 - 1.3 * expected, 1e-6);
+    EXPECT_NE(r.reroutes[0].reason.find("took"), std::string::npos);
+    EXPECT_EQ(supervisor.current_node(), first[1]);
+    const std::vector<int>& now = supervisor.planned_route();
+    EXPECT_EQ(now.front(), first[1]);
+    EXPECT_EQ(now.back(), 39);
+    EXPECT_LE(expected_rest(s, now, o), r.reroutes[0].remaining_time * (1 + 1e-9));  // never over the battery
+    // The flown edge is not used again.
+    const int flown = s.graph.edge_index(first[0], first[1]);
+    for (std::size_t k = 0; k + 1 < now.size(); ++k) EXPECT_NE(s.graph.edge_index(now[k], now[k + 1]), flown);
+    // Fly the rest as planned.
+    while (!supervisor.done()) {
+        const LocalPath& p = supervisor.plan_next_leg();
+        supervisor.report_leg(p.travel_time);
+    }
+    const MissionReport end = supervisor.report();
+    expect_consistent(end, 0);
+    EXPECT_EQ(end.status, MissionStatus::Completed) << end.message;
+}
+
+TEST(Mission, BatteryAndStartLimits) {
+    const Scenario s;
+    MissionSupervisor tiny(s.graph, s.field, s.vehicle, 10.0, 0, 39, quick());
+    EXPECT_TRUE(tiny.done());
+    EXPECT_EQ(tiny.report().status, MissionStatus::InfeasibleStart);
+    EXPECT_FALSE(tiny.report().message.empty());
+    EXPECT_THROW(tiny.plan_next_leg(), Error);
+
+    MissionSupervisor slow(s.graph, s.field, s.vehicle, 7200.0, 0, 39, quick());
+    slow.plan_next_leg();
+    slow.report_leg(1e5);  // a leg far longer than the battery
+    EXPECT_TRUE(slow.done());
+    EXPECT_EQ(slow.report().status, MissionStatus::BatteryExhausted);
+    EXPECT_LT(slow.report().remaining_time, 0.0);
+}
+
+TEST(Mission, ReservePolicyKeepsTheReserve) {
+    const Scenario s;
+    MissionOptions o = quick();
+    o.policy = ReroutePolicy::Reserve;
+    o.reserve = 600.0;
+    o.early_gain = 1.0;  // re-plan as soon as any time was gained
+    MissionSupervisor supervisor(s.graph, s.field, s.vehicle, 7200.0, 0, 39, o);
+    EXPECT_LE(expected_rest(s, supervisor.planned_route(), o), 7200.0 - 600.0 + 1e-6);
+    // Legs 10 % faster than expected: the gain buys a re-plan.
+    const std::vector<int> first = supervisor.planned_route();
+    supervisor.plan_next_leg();
+    supervisor.report_leg(0.9 * expected_rest(s, {first[0], first[1]}, o));
+    const MissionReport r = supervisor.report();
+    ASSERT_EQ(r.reroutes.size(), 1u);
+    EXPECT_NE(r.reroutes[0].reason.find("early"), std::string::npos);
+    EXPECT_NEAR(r.reroutes[0].remaining_time, r.remaining_time - 600.0, 1e-6);
+    EXPECT_LE(expected_rest(s, supervisor.planned_route(), o), r.reroutes[0].remaining_time * (1 + 1e-9));
+    EXPECT_EQ(r.policy, ReroutePolicy::Reserve);
+}
+
+TEST(Mission, RejectsMisuse) {
+    const Scenario s;
+    EXPECT_THROW(MissionSupervisor(s.graph, s.field, s.vehicle, 7200.0, 0, 40, quick()), std::invalid_argument);
+    EXPECT_THROW(MissionSupervisor(s.graph, s.field, s.vehicle, -1.0, 0, 39, quick()), std::invalid_argument);
+    MissionOptions bad = quick();
+    bad.reserve = -5.0;
+    EXPECT_THROW(MissionSupervisor(s.graph, s.field, s.vehicle, 7200.0, 0, 39, bad), std::invalid_argument);
+    MissionSupervisor m(s.graph, s.field, s.vehicle, 7200.0, 0, 39, quick());
+    EXPECT_THROW(m.report_leg(100.0), Error);  // no leg planned
+    m.plan_next_leg();
+    EXPECT_THROW(m.report_leg(-1.0), std::invalid_argument);
+    EXPECT_THROW(reroute_policy_from_string("lazy"), std::invalid_argument);
+}
