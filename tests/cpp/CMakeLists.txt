@@ -20,6 +20,10 @@ add_test(NAME cmake_export.consumer
     ${PROJECT_SOURCE_DIR}/tests/cmake_export ${CMAKE_BINARY_DIR}/export_consumer
     --build-generator ${CMAKE_GENERATOR}
     --build-options -DCMAKE_PREFIX_PATH=${_stage} -DCMAKE_BUILD_TYPE=Release
+                    -DAUVPLAN_EXAMPLES=${PROJECT_SOURCE_DIR}/examples
     --test-command consumer)
+# examples/cpp/vehicle_mission.cpp: a vehicle program driving the supervisor leg by leg.
+add_test(NAME cmake_export.vehicle_mission COMMAND ${CMAKE_BINARY_DIR}/export_consumer/vehicle_mission)
 set_tests_properties(cmake_export.install PROPERTIES FIXTURES_SETUP auvplan_stage)
-set_tests_properties(cmake_export.consumer PROPERTIES FIXTURES_REQUIRED auvplan_stage)
+set_tests_properties(cmake_export.consumer PROPERTIES FIXTURES_REQUIRED auvplan_stage FIXTURES_SETUP auvplan_consumer)
+set_tests_properties(cmake_export.vehicle_mission PROPERTIES FIXTURES_REQUIRED auvplan_consumer)
