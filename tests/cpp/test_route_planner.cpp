@@ -139,9 +139,8 @@ TEST(RoutePlanner, TimeFitCostByHand) {
     o.objective = RouteObjective::TimeFit;
     const Route route = plan_route(g, r, o);
     expect_valid(g, r, route);
-    // Routes 0-2 (5 s), 0-1-2 or 0-3-2 (7 s), 0-2-... cannot end at 2 without an edge twice but
-    // 0-1-2-0-3-2? uses 0-2 and 2-... : 0-1-2-0 (12 s) then 0-3-2 exceeds. The closest fit from
-    // below is 0-3-2-1-0-2? (4+3+4+3+5 = 19 > 12). So 7 s is the best fit: cost 5 · 7/12.
+    // Within 12 s the routes to 2 are 0-2 (5 s) and 0-1-2 / 0-3-2 (7 s); every longer walk needs
+    // 0-1-2-3-0-2 (19 s). The closest fit from below is 7 s: cost 5 · 7/12.
     EXPECT_NEAR(route.time, 7.0, 1e-12);
     EXPECT_NEAR(route.cost, 5.0 * 7.0 / 12.0, 1e-12);
     r.budget = 19.0;
