@@ -54,6 +54,7 @@ from ._core import (
 from .local_path import plan_local_path
 from .optimize import minimize
 from .route import check_route, plan_route
+from .scenario import Scenario, run_mission
 
 __all__ = [
     "AuvplanError",
@@ -87,6 +88,7 @@ __all__ = [
     "Route",
     "RoutePlannerOptions",
     "RouteRequest",
+    "Scenario",
     "SolverError",
     "UniformCurrentField",
     "Vehicle",
@@ -100,6 +102,7 @@ __all__ = [
     "plan_route",
     "reference_path",
     "route_time_fit_cost",
+    "run_mission",
     "solver_names",
     "straight_leg_time",
     "test_function_names",

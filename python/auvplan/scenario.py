@@ -1,0 +1,196 @@
+"""Scenarios: everything a mission needs, built from a few numbers, saved to and loaded from TOML.
+
+``Scenario.paper(seed)`` is the paper's set-up: a 10 000 x 10 000 x 100 m volume, a seeded operating
+graph of 40 nodes (each joined to its 4 nearest, then connected), 11 Lamb vortices (radii 500-1500 m,
+peak current half the vehicle speed) sampled on a 100 x 100 grid, the paper's vehicle (5.5 kn and its
+limits), a battery of 7 200 s, the start the node nearest the south-west corner and the target the one
+nearest the north-east corner. ``run_mission(scenario, seed)`` flies it with the mission supervisor.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+import sys
+from pathlib import Path
+from typing import Any, Optional, Union
+
+import numpy as np
+
+from . import _core, _options
+
+if sys.version_info >= (3, 11):
+    import tomllib
+else:  # pragma: no cover - older Pythons
+    import tomli as tomllib
+
+
+@dataclasses.dataclass
+class Scenario:
+    """A mission set-up; every field is a plain number or string so that it round-trips through TOML."""
+
+    n_nodes: int = 40
+    extent_x: float = 10000.0
+    extent_y: float = 10000.0
+    extent_z: float = 100.0
+    k_nearest: int = 4
+    n_vortices: int = 11
+    radius_min: float = 500.0
+    radius_max: float = 1500.0
+    peak_speed_ratio: float = 0.5
+    grid: int = 100
+    speed_knots: float = 5.5
+    battery_time: float = 7200.0
+    seed: int = 0
+    #: Forecast error of the planners' field: the truth's vortex centres move by this fraction of
+    #: their radius and their radii and circulations change by this fraction (normal, seeded).
+    #: 0: the planners see the truth, as in the paper.
+    forecast_error: float = 0.0
+    policy: str = "paper"
+
+    @staticmethod
+    def paper(seed: int = 0) -> "Scenario":
+        return Scenario(seed=_options.seed_value(seed))
+
+    # -- validation and construction -------------------------------------------------------------
+    def validate(self) -> None:
+        for name in ("n_nodes", "k_nearest", "n_vortices", "grid", "seed"):
+            value = getattr(self, name)
+            if isinstance(value, bool) or not isinstance(value, int):
+                raise ValueError(f"{name} = {value!r}: must be an integer")
+        if self.n_nodes < 2:
+            raise ValueError(f"n_nodes = {self.n_nodes}: must be at least 2")
+        if self.grid < 2:
+            raise ValueError(f"grid = {self.grid}: must be at least 2")
+        for name in ("extent_x", "extent_y", "extent_z", "radius_min", "radius_max", "speed_knots", "battery_time"):
+            value = getattr(self, name)
+            if isinstance(value, bool) or not isinstance(value, (int, float)) or not (math.isfinite(value) and value > 0):
+                raise ValueError(f"{name} = {value!r}: must be positive and finite")
+        if self.radius_max < self.radius_min:
+            raise ValueError(f"radius_max = {self.radius_max}: must be at least radius_min = {self.radius_min}")
+        for name in ("peak_speed_ratio", "forecast_error"):
+            value = getattr(self, name)
+            if isinstance(value, bool) or not isinstance(value, (int, float)) or not (math.isfinite(value) and value >= 0):
+                raise ValueError(f"{name} = {value!r}: must be non-negative and finite")
+        if self.policy not in ("paper", "reserve"):
+            raise ValueError(f"policy = {self.policy!r}: must be 'paper' or 'reserve'")
+        _options.seed_value(self.seed)
+
+    def vehicle(self) -> "_core.Vehicle":
+        p = _core.Vehicle.paper()
+        return _core.Vehicle(speed=self.speed_knots * 1852.0 / 3600.0, surge_max=p.surge_max, sway_max=p.sway_max,
+                             pitch_max=p.pitch_max, yaw_rate_max=p.yaw_rate_max, crab_angle_max=p.crab_angle_max)
+
+    def graph(self) -> "_core.OperatingGraph":
+        self.validate()
+        return _core.OperatingGraph.random(self.n_nodes, (self.extent_x, self.extent_y, self.extent_z), self.seed,
+                                           k_nearest=self.k_nearest)
+
+    def _vortices(self) -> "_core.LambVortexField":
+        return _core.LambVortexField.random(self.n_vortices, [self.extent_x, self.extent_y], self.seed,
+                                            radius_range=[self.radius_min, self.radius_max],
+                                            peak_speed_ratio=self.peak_speed_ratio,
+                                            vehicle_speed=self.vehicle().speed)
+
+    def _sampled(self, field: "_core.CurrentField") -> "_core.GridCurrentField":
+        x = np.linspace(0.0, self.extent_x, self.grid)
+        y = np.linspace(0.0, self.extent_y, self.grid)
+        gx, gy = np.meshgrid(x, y)
+        uv = field.velocity(np.column_stack([gx.ravel(), gy.ravel()]))
+        return _core.GridCurrentField(x, y, uv[:, 0].reshape(gx.shape), uv[:, 1].reshape(gx.shape))
+
+    def truth_field(self) -> "_core.GridCurrentField":
+        """The current the vehicle meets, sampled on the grid (the paper's sampling)."""
+        self.validate()
+        return self._sampled(self._vortices())
+
+    def forecast_field(self, seed: Optional[int] = None) -> "_core.GridCurrentField":
+        """The current the planners see: the truth, or with forecast_error > 0 the truth's vortices
+        perturbed (seeded by `seed`, default the scenario's)."""
+        self.validate()
+        truth = self._vortices()
+        if self.forecast_error == 0.0:
+            return self._sampled(truth)
+        rng = np.random.default_rng(self.seed if seed is None else _options.seed_value(seed))
+        e = self.forecast_error
+        radii = truth.radii * np.exp(e * rng.standard_normal(len(truth.radii)))
+        centers = truth.centers + e * truth.radii[:, None] * rng.standard_normal(truth.centers.shape)
+        circulations = truth.circulations * (1.0 + e * rng.standard_normal(len(truth.circulations)))
+        return self._sampled(_core.LambVortexField(centers, radii, circulations))
+
+    def endpoints(self, graph: "_core.OperatingGraph") -> tuple:
+        """Start: the node nearest the south-west corner; target: the one nearest the north-east."""
+        p = graph.positions[:, :2]
+        start = int(np.argmin(np.hypot(p[:, 0], p[:, 1])))
+        target = int(np.argmin(np.hypot(p[:, 0] - self.extent_x, p[:, 1] - self.extent_y)))
+        return start, target
+
+    # -- TOML ------------------------------------------------------------------------------------
+    def to_toml(self) -> str:
+        lines = ["# auvplan scenario", "[scenario]"]
+        for f in dataclasses.fields(self):
+            value = getattr(self, f.name)
+            lines.append(f'{f.name} = "{value}"' if isinstance(value, str) else f"{f.name} = {value!r}")
+        return "\n".join(lines) + "\n"
+
+    def save(self, path: Union[str, Path]) -> None:
+        Path(path).write_text(self.to_toml())
+
+    @staticmethod
+    def from_toml(text: str) -> "Scenario":
+        try:
+            data = tomllib.loads(text)
+        except tomllib.TOMLDecodeError as e:
+            raise ValueError(f"scenario: not valid TOML ({e})") from None
+        table = data.get("scenario")
+        if not isinstance(table, dict):
+            raise ValueError("scenario: the file needs a [scenario] table")
+        known = {f.name: f for f in dataclasses.fields(Scenario)}
+        for name in table:
+            if name not in known:
+                raise ValueError(f"scenario.{name}: unknown setting; known: {', '.join(known)}")
+        s = Scenario()
+        for name, value in table.items():
+            default = getattr(s, name)
+            if isinstance(default, float) and isinstance(value, int) and not isinstance(value, bool):
+                value = float(value)
+            if type(value) is not type(default):
+                raise ValueError(f"scenario.{name} = {value!r}: must be a {type(default).__name__}")
+            setattr(s, name, value)
+        s.validate()
+        return s
+
+    @staticmethod
+    def load(path: Union[str, Path]) -> "Scenario":
+        p = Path(path)
+        if not p.is_file():
+            raise ValueError(f"scenario = {str(path)!r}: no such file")
+        return Scenario.from_toml(p.read_text())
+
+
+def run_mission(scenario: Scenario, seed: int = 0, **options: Any) -> "_core.MissionReport":
+    """Fly the scenario's mission: plan in the forecast field, fly through the truth.
+
+    seed: the planners' seed (and the forecast error's). options: policy ("paper" | "reserve"),
+    reserve, early_gain, charge_compute_time, and the planners' options prefixed route_ or path_
+    (route_kicks, path_iterations, ...).
+    """
+    seed = _options.seed_value(seed)
+    scenario.validate()
+    o = _core.MissionOptions()
+    o.policy = scenario.policy
+    targets = _options.fields(o, exclude=("route", "path", "edge_cost_model"))
+    targets.update(_options.fields(o.route, "route_", exclude=("solver", "objective", "settings")))
+    targets.update(_options.fields(o.route.settings.foa, "route_", exclude=("seed", "initial_population", "callback")))
+    targets.update(_options.fields(o.path.settings.foa, "path_", exclude=("seed", "initial_population", "callback")))
+    targets.update(_options.fields(o.path, "path_", exclude=("solver", "settings", "problem", "reference",
+                                                             "initial_path")))
+    _options.apply(options, targets, "run_mission")
+    o.route.settings.foa.seed = o.route.settings.nlopt.seed = seed
+    o.path.settings.foa.seed = o.path.settings.nlopt.seed = seed
+    graph = scenario.graph()
+    start, target = scenario.endpoints(graph)
+    truth = scenario.truth_field()
+    forecast = scenario.forecast_field(seed) if scenario.forecast_error > 0 else truth
+    supervisor = _core.MissionSupervisor(graph, forecast, scenario.vehicle(), scenario.battery_time, start, target, o)
+    return supervisor.run(truth)

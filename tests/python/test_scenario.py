@@ -1,0 +1,72 @@
+import math
+
+import pytest
+
+import auvplan as ap
+
+QUICK = dict(path_iterations=15, path_polish_evaluations=100, route_kicks=100)
+
+
+def test_paper_scenario_is_the_papers_set_up():
+    s = ap.Scenario.paper(3)
+    assert (s.n_nodes, s.n_vortices, s.grid, s.battery_time) == (40, 11, 100, 7200.0)
+    assert (s.extent_x, s.extent_y, s.extent_z) == (10000.0, 10000.0, 100.0)
+    assert s.vehicle().speed == pytest.approx(ap.units.knots_to_mps(5.5))
+    g = s.graph()
+    assert g.n_nodes == 40 and g.is_connected()
+    field = s.truth_field()
+    assert field.x.shape == (100,) and field.y.shape == (100,)
+    start, target = s.endpoints(g)
+    assert start != target
+
+
+def test_toml_round_trip_and_errors(tmp_path):
+    s = ap.Scenario.paper(7)
+    s.forecast_error = 0.1
+    s.policy = "reserve"
+    path = tmp_path / "mission.toml"
+    s.save(path)
+    assert ap.Scenario.load(path) == s
+    with pytest.raises(ValueError, match="no such file"):
+        ap.Scenario.load(tmp_path / "missing.toml")
+    with pytest.raises(ValueError, match="TOML"):
+        ap.Scenario.from_toml("[scenario\nseed = ")
+    with pytest.raises(ValueError, match="scenario.warp"):
+        ap.Scenario.from_toml("[scenario]\nwarp = 9\n")
+    with pytest.raises(ValueError, match="scenario.n_nodes"):
+        ap.Scenario.from_toml('[scenario]\nn_nodes = "forty"\n')
+    with pytest.raises(ValueError, match="battery_time"):
+        ap.Scenario.from_toml("[scenario]\nbattery_time = -5.0\n")
+    with pytest.raises(ValueError, match="policy"):
+        ap.Scenario.from_toml('[scenario]\npolicy = "lazy"\n')
+    with pytest.raises(ValueError, match="\\[scenario\\]"):
+        ap.Scenario.from_toml("seed = 1\n")
+
+
+def test_run_mission_completes_and_is_reproducible():
+    s = ap.Scenario.paper(1)
+    a = ap.run_mission(s, seed=2, **QUICK)
+    assert a.status == "completed", a.message
+    assert a.remaining_time >= 0 and a.route_time <= 7200.0
+    assert a.route_time == pytest.approx(sum(leg.actual_time for leg in a.legs))
+    b = ap.run_mission(s, seed=2, **QUICK)
+    assert a.visited == b.visited and [r.at_node for r in a.reroutes] == [r.at_node for r in b.reroutes]
+
+
+def test_forecast_error_and_reserve_policy():
+    s = ap.Scenario.paper(1)
+    s.forecast_error = 0.3
+    s.policy = "reserve"
+    r = ap.run_mission(s, seed=0, reserve=300.0, **QUICK)
+    assert r.policy == "reserve"
+    assert r.status in ("completed", "battery_exhausted")
+    for reroute in r.reroutes:
+        assert reroute.remaining_time >= 0.0 and reroute.reason
+    assert not math.isnan(r.remaining_time)
+
+
+def test_run_mission_bad_options():
+    with pytest.raises(ValueError, match="warp"):
+        ap.run_mission(ap.Scenario.paper(0), warp=1)
+    with pytest.raises(ValueError, match="reserve"):
+        ap.run_mission(ap.Scenario.paper(0), reserve=-1.0)
