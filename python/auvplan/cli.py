@@ -3,7 +3,9 @@
 from __future__ import annotations
 
 import argparse
+import json
 import sys
+from pathlib import Path
 from typing import Optional, Sequence
 
 from . import __version__, solver_names
@@ -17,7 +19,44 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--version", action="version", version=f"auvplan {__version__}")
     sub = p.add_subparsers(dest="command", metavar="COMMAND")
     sub.add_parser("solvers", help="list the solver names accepted by every planner", description="List solver names.")
+    m = sub.add_parser("mission", help="plan and fly one mission; a table of legs and a JSON report",
+                       description="Plan and fly one mission (the paper's scenario unless a TOML file is given): "
+                                   "print a table of its legs, write report.json to --out.")
+    m.add_argument("scenario", nargs="?", type=Path, help="a scenario TOML file (default: Scenario.paper(--seed))")
+    m.add_argument("--seed", type=int, default=0, help="the scenario seed for the paper's set-up and the planners' seed")
+    m.add_argument("--out", type=Path, help="folder for report.json (created; an existing report is not overwritten)")
+    m.add_argument("--force", action="store_true", help="overwrite an existing report.json in --out")
     return p
+
+
+def _mission(args: argparse.Namespace) -> int:
+    from .report import legs_table, report_to_dict
+    from .scenario import Scenario, run_mission
+
+    if args.seed < 0:
+        print(f"auvplan mission: --seed {args.seed}: must be non-negative", file=sys.stderr)
+        return 2
+    target = None
+    if args.out is not None:
+        target = args.out / "report.json"
+        if target.exists() and not args.force:
+            print(f"auvplan mission: {target} exists; choose another --out or pass --force", file=sys.stderr)
+            return 2
+    try:
+        scenario = Scenario.load(args.scenario) if args.scenario is not None else Scenario.paper(args.seed)
+        report = run_mission(scenario, seed=args.seed)
+    except ValueError as e:
+        print(f"auvplan mission: {e}", file=sys.stderr)
+        return 2
+    print(legs_table(report))
+    data = report_to_dict(report)
+    if target is not None:
+        args.out.mkdir(parents=True, exist_ok=True)
+        target.write_text(json.dumps(data, indent=2) + "\n")
+        print(f"report: {target}")
+    else:
+        print(json.dumps({k: v for k, v in data.items() if k not in ("legs", "reroutes")}, indent=2))
+    return 0 if report.status != "infeasible_start" else 1
 
 
 def main(argv: Optional[Sequence[str]] = None) -> int:
@@ -27,6 +66,8 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
         for name in solver_names():
             print(name)
         return 0
+    if args.command == "mission":
+        return _mission(args)
     parser.print_help()
     return 0
 

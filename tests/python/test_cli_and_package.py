@@ -73,3 +73,24 @@ print("survived")
     r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=False)
     assert r.returncode == 0, r.stderr
     assert r.stdout.strip() == "survived"
+
+
+def test_mission_command(tmp_path):
+    import json
+
+    out = tmp_path / "one"
+    r = run("mission", "--seed", "1", "--out", str(out))
+    assert r.returncode == 0, r.stderr
+    assert "completed" in r.stdout and "from" in r.stdout.splitlines()[0]
+    report = json.loads((out / "report.json").read_text())
+    assert report["status"] == "completed" and report["visited"][0] == report["first_route"][0]
+    assert report["remaining_time"] >= 0 and len(report["legs"]) == len(report["visited"]) - 1
+    again = run("mission", "--seed", "1", "--out", str(out))
+    assert again.returncode == 2 and "exists" in again.stderr  # never overwrites silently
+    toml = tmp_path / "s.toml"
+    toml.write_text("[scenario]\nseed = 4\nbattery_time = 10.0\n")
+    tiny = run("mission", str(toml))
+    assert tiny.returncode == 1 and "infeasible_start" in tiny.stdout
+    bad = run("mission", str(tmp_path / "missing.toml"))
+    assert bad.returncode == 2 and "no such file" in bad.stderr
+    assert run("mission", "--help").returncode == 0
