@@ -26,7 +26,33 @@ def _parser() -> argparse.ArgumentParser:
     m.add_argument("--seed", type=int, default=0, help="the scenario seed for the paper's set-up and the planners' seed")
     m.add_argument("--out", type=Path, help="folder for report.json (created; an existing report is not overwritten)")
     m.add_argument("--force", action="store_true", help="overwrite an existing report.json in --out")
+    r = sub.add_parser("reproduce", help="the paper's experiment: seeded missions, summary and figures",
+                       description="Fly --missions missions of the paper's scenario (seeds --seed, --seed + 1, ...) "
+                                   "and write summary.json, missions.csv, report.md and Figs. 2-7 into --out.")
+    r.add_argument("--missions", type=int, default=25, help="number of missions (default 25, as in the paper)")
+    r.add_argument("--seed", type=int, default=0, help="the first mission's seed")
+    r.add_argument("--out", type=Path, default=Path("auvplan-reproduce"), help="output folder (default ./auvplan-reproduce)")
+    r.add_argument("--force", action="store_true", help="write into a folder that already holds files")
+    r.add_argument("--no-progress", action="store_true", help="no progress bar")
     return p
+
+
+def _reproduce(args: argparse.Namespace) -> int:
+    from .experiment import check_output_folder, reproduce
+
+    if args.missions < 1 or args.seed < 0:
+        print(f"auvplan reproduce: --missions {args.missions} must be positive and --seed {args.seed} non-negative",
+              file=sys.stderr)
+        return 2
+    problem = check_output_folder(args.out, args.force)
+    if problem:
+        print(f"auvplan reproduce: {problem}", file=sys.stderr)
+        return 2
+    data = reproduce(args.out, missions=args.missions, seed=args.seed, progress=not args.no_progress)
+    print(f"{data['completed']}/{args.missions} missions completed; mean remaining time "
+          + (f"{data['mean_remaining_time']:.1f} s" if data["mean_remaining_time"] is not None else "-")
+          + f"; written to {args.out}")
+    return 0
 
 
 def _mission(args: argparse.Namespace) -> int:
@@ -68,6 +94,8 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
         return 0
     if args.command == "mission":
         return _mission(args)
+    if args.command == "reproduce":
+        return _reproduce(args)
     parser.print_help()
     return 0
 

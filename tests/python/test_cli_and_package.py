@@ -94,3 +94,29 @@ def test_mission_command(tmp_path):
     bad = run("mission", str(tmp_path / "missing.toml"))
     assert bad.returncode == 2 and "no such file" in bad.stderr
     assert run("mission", "--help").returncode == 0
+
+
+def test_reproduce_command(tmp_path):
+    import csv
+    import json
+
+    out = tmp_path / "paper"
+    r = run("reproduce", "--missions", "3", "--seed", "5", "--out", str(out), "--no-progress")
+    assert r.returncode == 0, r.stderr
+    summary = json.loads((out / "summary.json").read_text())
+    assert [m["seed"] for m in summary["missions"]] == [5, 6, 7]
+    for m in summary["missions"]:
+        assert set(m) == {"seed", "visited", "reroutes", "route_time", "battery_time", "remaining_time",
+                          "route_compute_time", "path_compute_time", "status"}
+        assert m["battery_time"] == 7200.0
+        if m["status"] == "completed":
+            assert 0 <= m["remaining_time"] and m["route_time"] <= 7200.0
+    with (out / "missions.csv").open() as f:
+        rows = list(csv.DictReader(f))
+    assert len(rows) == 3
+    for name in ["report.md", "fig2_paths.png", "fig3_convergence.png", "fig4_compute.png", "fig5_leg_times.png",
+                 "fig6_reroutes.png", "fig7_mission_time.png"]:
+        assert (out / name).stat().st_size > 100, name
+    again = run("reproduce", "--missions", "1", "--out", str(out))
+    assert again.returncode == 2 and "not empty" in again.stderr  # never overwrites silently
+    assert run("reproduce", "--help").returncode == 0
