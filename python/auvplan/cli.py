@@ -34,7 +34,32 @@ def _parser() -> argparse.ArgumentParser:
     r.add_argument("--out", type=Path, default=Path("auvplan-reproduce"), help="output folder (default ./auvplan-reproduce)")
     r.add_argument("--force", action="store_true", help="write into a folder that already holds files")
     r.add_argument("--no-progress", action="store_true", help="no progress bar")
+    b = sub.add_parser("batch", help="many seeded missions in parallel, resumable",
+                       description="Fly missions 0 .. N-1 of a scenario (its seed + k each) in --workers processes, "
+                                   "or on the Dask cluster at --scheduler; results are appended to "
+                                   "DIR/missions.jsonl as they finish, and a killed batch resumes where it stopped.")
+    b.add_argument("scenario", type=Path, help="a scenario TOML file")
+    b.add_argument("--missions", type=int, required=True, help="number of missions")
+    b.add_argument("--workers", type=int, default=1, help="processes on this machine (default 1)")
+    b.add_argument("--scheduler", help="address of a Dask distributed scheduler (e.g. tcp://host:8786)")
+    b.add_argument("--out", type=Path, default=Path("auvplan-batch"), help="output folder (default ./auvplan-batch)")
+    b.add_argument("--no-progress", action="store_true", help="no progress bar")
     return p
+
+
+def _batch(args: argparse.Namespace) -> int:
+    from .experiment import batch
+    from .scenario import Scenario
+
+    try:
+        scenario = Scenario.load(args.scenario)
+        data = batch(scenario, args.missions, args.out, workers=args.workers, scheduler=args.scheduler,
+                     progress=not args.no_progress)
+    except ValueError as e:
+        print(f"auvplan batch: {e}", file=sys.stderr)
+        return 2
+    print(f"{data['completed']}/{len(data['missions'])} missions completed; results in {args.out}")
+    return 0
 
 
 def _reproduce(args: argparse.Namespace) -> int:
@@ -96,6 +121,8 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
         return _mission(args)
     if args.command == "reproduce":
         return _reproduce(args)
+    if args.command == "batch":
+        return _batch(args)
     parser.print_help()
     return 0
 

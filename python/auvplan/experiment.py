@@ -181,3 +181,90 @@ def check_output_folder(out: Optional[Path], force: bool) -> Optional[str]:
     if out is not None and out.exists() and any(out.iterdir()) and not force:
         return f"{out} is not empty; choose another --out or pass --force"
     return None
+
+
+# -- batches -----------------------------------------------------------------------------------
+
+def _one_mission(scenario_toml: str, k: int) -> Dict[str, Any]:
+    """Mission k of a batch: the scenario with seed + k, planner seed the same. Runs in a worker."""
+    scenario = Scenario.from_toml(scenario_toml)
+    scenario.seed += k
+    report = run_mission(scenario, seed=scenario.seed)
+    data = report_to_dict(report)
+    row = {key: data[key] for key in ("visited", "route_time", "battery_time", "remaining_time", "route_compute_time",
+                                      "path_compute_time", "status")}
+    row["reroutes"] = len(report.reroutes)
+    row["seed"] = scenario.seed
+    return {"mission": k, **row, "report": data}
+
+
+def _finished(log: Path) -> Dict[int, Dict[str, Any]]:
+    """Missions already in the log; a line cut short by a kill is ignored (and flown again)."""
+    done: Dict[int, Dict[str, Any]] = {}
+    if not log.exists():
+        return done
+    for line in log.read_text().splitlines():
+        try:
+            entry = json.loads(line)
+        except json.JSONDecodeError:
+            continue
+        if isinstance(entry, dict) and isinstance(entry.get("mission"), int):
+            done[entry["mission"]] = entry
+    return done
+
+
+def batch(scenario: Scenario, missions: int, out: Path, workers: int = 1, scheduler: Optional[str] = None,
+          progress: bool = True) -> Dict[str, Any]:
+    """Fly missions 0 .. missions - 1 of `scenario` (seed + k each) in parallel processes, or on the Dask
+    cluster at `scheduler`; each result is appended to out/missions.jsonl as it finishes, so a batch that
+    was killed resumes where it stopped, with no mission lost or counted twice. Writes out/summary.json."""
+    if isinstance(missions, bool) or not isinstance(missions, int) or missions < 1:
+        raise ValueError(f"missions = {missions!r}: must be a positive integer")
+    if isinstance(workers, bool) or not isinstance(workers, int) or workers < 1:
+        raise ValueError(f"workers = {workers!r}: must be a positive integer")
+    scenario.validate()
+    out = Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    log = out / "missions.jsonl"
+    done = _finished(log)
+    # Rewrite the log without a torn last line before appending to it.
+    log.write_text("".join(json.dumps(done[k]) + "\n" for k in sorted(done)))
+    todo = [k for k in range(missions) if k not in done]
+    text = scenario.to_toml()
+
+    def record(entry: Dict[str, Any]) -> None:
+        with log.open("a") as f:
+            f.write(json.dumps(entry) + "\n")
+            f.flush()
+        done[entry["mission"]] = entry
+
+    if todo and scheduler is not None:
+        from distributed import Client, as_completed
+
+        with Client(scheduler) as client:
+            futures = [client.submit(_one_mission, text, k, pure=False) for k in todo]
+            for future in _progress(as_completed(futures), len(futures), progress):
+                record(future.result())
+    elif todo and workers > 1:
+        import multiprocessing
+        from concurrent.futures import ProcessPoolExecutor, as_completed as completed
+
+        with ProcessPoolExecutor(max_workers=workers, mp_context=multiprocessing.get_context("spawn")) as pool:
+            futures = [pool.submit(_one_mission, text, k) for k in todo]
+            for future in _progress(completed(futures), len(futures), progress):
+                record(future.result())
+    else:
+        for k in _progress(todo, len(todo), progress):
+            record(_one_mission(text, k))
+
+    rows = [{key: done[k][key] for key in SUMMARY_KEYS} for k in sorted(done) if k < missions]
+    completed = [r for r in rows if r["status"] == "completed"]
+    data = {
+        "auvplan": __version__,
+        "policy": scenario.policy,
+        "missions": rows,
+        "completed": len(completed),
+        "mean_remaining_time": float(np.mean([r["remaining_time"] for r in completed])) if completed else None,
+    }
+    (out / "summary.json").write_text(json.dumps(data, indent=2) + "\n")
+    return data
