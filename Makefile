@@ -13,7 +13,7 @@ DEB_PACKAGES := g++ libeigen3-dev libnlopt-cxx-dev libgtest-dev
 PY_TOOLS := numpy pytest matplotlib "dask[distributed]" "scikit-build-core>=0.10" "pybind11>=2.12" cmake ninja
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
-.PHONY: test deps venv cpp cpp-test python python-test bench clean
+.PHONY: test deps venv cpp cpp-test python python-test bench reproduce clean
 
 test: cpp-test python-test
 
@@ -48,11 +48,16 @@ python: deps venv
 python-test: python
 	$(VENV)/bin/python -m pytest -q
 
+# The paper's experiment with the defaults, into a new time-stamped folder.
+reproduce: python
+	$(VENV)/bin/auvplan reproduce --out reproduce/$(shell date +%Y%m%d-%H%M%S)
+
 bench: python
 	$(VENV)/bin/python -m pip install -q ".[bench]"
 	$(VENV)/bin/python benchmarks/optimizers.py
 	$(VENV)/bin/python benchmarks/local_paths.py
 	$(VENV)/bin/python benchmarks/routes.py
+	$(VENV)/bin/python benchmarks/missions.py
 
 clean:
 	rm -rf build $(VENV)
