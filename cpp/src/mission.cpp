@@ -43,7 +43,6 @@ MissionSupervisor::MissionSupervisor(const OperatingGraph& graph, const CurrentF
       target_(target),
       options_(std::move(options)),
       route_planner_(options_.route),
-      path_planner_(options_.path),
       current_(start) {
     options_.validate();
     vehicle_.validate();

@@ -120,7 +120,6 @@ private:
     int start_, target_;
     MissionOptions options_;
     RoutePlanner route_planner_;
-    LocalPathPlanner path_planner_;
     Eigen::MatrixX2d edge_times_;
     std::vector<int> route_;  ///< from the current node to the target
     std::size_t next_ = 0;    ///< index in route_ of the current node
