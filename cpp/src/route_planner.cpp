@@ -45,11 +45,19 @@ private:
 
 RouteObjective route_objective_from_string(const std::string& name) {
     if (name == "score") return RouteObjective::Score;
+    if (name == "score_fill") return RouteObjective::ScoreFill;
     if (name == "time_fit") return RouteObjective::TimeFit;
-    detail::fail_argument("objective", "'" + name + "'", "unknown objective; known: 'score', 'time_fit'");
+    detail::fail_argument("objective", "'" + name + "'", "unknown objective; known: 'score', 'score_fill', 'time_fit'");
 }
 
-std::string to_string(RouteObjective objective) { return objective == RouteObjective::Score ? "score" : "time_fit"; }
+std::string to_string(RouteObjective objective) {
+    switch (objective) {
+        case RouteObjective::Score: return "score";
+        case RouteObjective::ScoreFill: return "score_fill";
+        case RouteObjective::TimeFit: return "time_fit";
+    }
+    return "unknown";
+}
 
 std::string to_string(RouteStatus status) { return status == RouteStatus::Feasible ? "feasible" : "infeasible"; }
 
@@ -175,6 +183,8 @@ Route RoutePlanner::plan(const OperatingGraph& graph, const RouteRequest& reques
         }
     }
 
+    if (o.objective != RouteObjective::Score) context.lengthen(best);
+
     out.status = RouteStatus::Feasible;
     out.solver_status = r.status;
     out.evaluations = r.evaluations;
@@ -187,7 +197,7 @@ Route RoutePlanner::plan(const OperatingGraph& graph, const RouteRequest& reques
         out.expected_leg_times.push_back(request.edge_times(e, graph.edges()(e, 0) == a ? 0 : 1));
         out.time += out.expected_leg_times.back();
     }
-    out.cost = o.objective == RouteObjective::Score ? -out.score : route_time_fit_cost(out.time, request.budget);
+    out.cost = o.objective != RouteObjective::TimeFit ? -out.score : route_time_fit_cost(out.time, request.budget);
     return finish();
 }
 

@@ -190,6 +190,7 @@ bool RouteContext::better(const Walk& a, const Walk& b) const { return cost(a) <
 
 double RouteContext::cost(const Walk& w) const {
     if (objective_ == RouteObjective::Score) return -w.score + tie_weight_ * w.time / budget_;
+    if (objective_ == RouteObjective::ScoreFill) return -w.score - tie_weight_ * w.time / budget_;
     return (budget_ - w.time) / budget_ - 1e-9 * w.score / (1.0 + w.score);
 }
 
@@ -327,6 +328,84 @@ bool RouteContext::expand(const std::vector<int>& stops, Walk& out) const {
     return true;
 }
 
+void RouteContext::lengthen(Walk& walk, int expansions) const {
+    if (walk.nodes.size() < 2) return;
+    const double limit = budget_ * (1 + kSlack);
+    std::vector<char> used(static_cast<std::size_t>(n_edges_), 0);
+    // The edge of each step (the cheapest arc a -> b when the graph has parallel edges).
+    auto step_arc = [&](int a, int b) -> const Arc* {
+        const Arc* best = nullptr;
+        for (const Arc& arc : out_[static_cast<std::size_t>(a)])
+            if (arc.to == b && !used[static_cast<std::size_t>(arc.edge)] && (!best || arc.time < best->time)) best = &arc;
+        return best;
+    };
+    std::vector<int> step_edges;
+    for (std::size_t k = 0; k + 1 < walk.nodes.size(); ++k) {
+        const Arc* arc = step_arc(walk.nodes[k], walk.nodes[k + 1]);
+        if (!arc) return;  // not a walk on this request's edges: leave it alone
+        used[static_cast<std::size_t>(arc->edge)] = 1;
+        step_edges.push_back(arc->edge);
+    }
+    std::vector<int> path, best_path;
+    for (;;) {
+        const double slack = limit - walk.time;
+        if (!(slack > 0.0)) return;
+        double best_gain = 0.0;
+        std::size_t best_step = 0;
+        for (std::size_t k = 0; k + 1 < walk.nodes.size() && best_gain < slack; ++k) {
+            const int a = walk.nodes[k], b = walk.nodes[k + 1];
+            const auto e = static_cast<std::size_t>(step_edges[k]);
+            double step_time = 0.0;
+            for (const Arc& arc : out_[static_cast<std::size_t>(a)])
+                if (arc.edge == step_edges[k] && arc.to == b) step_time = arc.time;
+            const double most = step_time + slack;
+            const Row& to_b = reverse(b);  // fastest times to b on all usable edges: a lower bound
+            used[e] = 0;                   // the step itself may end a loop through a
+            int budget = expansions;
+            // Depth-first over unused edges, pruned by the fastest remaining time to b.
+            std::function<void(int, double)> search = [&](int u, double t) {
+                if (--budget < 0 || best_gain >= slack) return;
+                for (const Arc& arc : out_[static_cast<std::size_t>(u)]) {
+                    if (used[static_cast<std::size_t>(arc.edge)]) continue;
+                    const double next = t + arc.time;
+                    if (next + to_b.time[static_cast<std::size_t>(arc.to)] > most) continue;
+                    used[static_cast<std::size_t>(arc.edge)] = 1;
+                    path.push_back(arc.to);
+                    if (arc.to == b && next - step_time > best_gain) {
+                        best_gain = next - step_time;
+                        best_step = k;
+                        best_path = path;
+                    }
+                    search(arc.to, next);
+                    path.pop_back();
+                    used[static_cast<std::size_t>(arc.edge)] = 0;
+                    if (best_gain >= slack) return;
+                }
+            };
+            path.clear();
+            search(a, 0.0);
+            used[e] = 1;
+        }
+        if (!(best_gain > 0.0)) return;
+        // Splice the longer path in place of the step and mark its edges.
+        used[static_cast<std::size_t>(step_edges[best_step])] = 0;
+        std::vector<int> nodes(walk.nodes.begin(), walk.nodes.begin() + static_cast<std::ptrdiff_t>(best_step) + 1);
+        std::vector<int> edges(step_edges.begin(), step_edges.begin() + static_cast<std::ptrdiff_t>(best_step));
+        for (int v : best_path) {
+            const Arc* arc = step_arc(nodes.back(), v);
+            used[static_cast<std::size_t>(arc->edge)] = 1;
+            edges.push_back(arc->edge);
+            nodes.push_back(v);
+        }
+        nodes.insert(nodes.end(), walk.nodes.begin() + static_cast<std::ptrdiff_t>(best_step) + 2, walk.nodes.end());
+        edges.insert(edges.end(), step_edges.begin() + static_cast<std::ptrdiff_t>(best_step) + 1, step_edges.end());
+        walk.nodes = std::move(nodes);
+        step_edges = std::move(edges);
+        walk.time += best_gain;
+        walk.score = walk_score(walk.nodes);
+    }
+}
+
 void RouteContext::improve(Walk& walk, int rounds, double detour_exponent, const std::vector<int>& tabu) const {
     std::vector<int> stops = stops_of(walk);
     Walk cur;
@@ -345,7 +424,8 @@ void RouteContext::improve(Walk& walk, int rounds, double detour_exponent, const
     auto detour = [&](int a, int v, int b) {
         return leg_time(a, v) + reverse(b).time[static_cast<std::size_t>(v)] - leg_time(a, b);
     };
-    const bool by_score = objective_ == RouteObjective::Score;
+    const bool by_score = objective_ != RouteObjective::TimeFit;
+    const bool fill = objective_ == RouteObjective::ScoreFill;  // equal-score moves that lengthen the route help
 
     // Insertion: the unvisited node whose cheapest detour fits and is the best value (score per
     // second; for time_fit the longest detour that fits), until none fits.
@@ -486,7 +566,7 @@ void RouteContext::improve(Walk& walk, int rounds, double detour_exponent, const
                 const double t = cur.time - here + leg_time(a, v) + reverse(b).time[static_cast<std::size_t>(v)];
                 if (!(t <= limit)) continue;
                 const double gain = by_score ? score_[static_cast<std::size_t>(v)] - score_[static_cast<std::size_t>(u)] : 0.0;
-                const double key = by_score ? (gain > 0.0 ? gain : (gain == 0.0 && t < cur.time ? 1e-9 : 0.0))
+                const double key = by_score ? (gain > 0.0 ? gain : (gain == 0.0 && (fill ? t > cur.time : t < cur.time) ? 1e-9 : 0.0))
                                             : t - cur.time;
                 if (key > best_key) { best_key = key; best = v; }
             }

@@ -54,6 +54,13 @@ public:
     void perturb_and_improve(Walk& walk, int kicks, std::uint64_t seed,
                              const std::function<bool()>& out_of_time = nullptr) const;
 
+    /// Lengthens a walk towards the budget without giving up a node: replaces a step a -> b by a
+    /// longer path from a to b (which may loop back through a) on edges the walk does not use,
+    /// the step that gains the most time within the slack first, until no step can be lengthened.
+    /// The local search joins stops by fastest paths and cannot do this; the score_fill and
+    /// time_fit objectives call it last. Each search expands at most `expansions` partial paths.
+    void lengthen(Walk& walk, int expansions = 20000) const;
+
     /// Lexicographic objective key: lower is better.
     bool better(const Walk& a, const Walk& b) const;
     /// A scalar cost consistent with better() for the optimisers.

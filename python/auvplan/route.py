@@ -91,7 +91,8 @@ def plan_route(
 ) -> "_core.Route":
     """The route from ``start`` to ``target`` (node indices) within ``budget`` seconds.
 
-    objective: "score" (collect the most node score; ties to the shorter time) or "time_fit"
+    objective: "score" (collect the most node score; ties to the shorter time), "score_fill" (the
+        most node score; ties to the time closest to the budget: fill the battery) or "time_fit"
         (the paper's eq. 8: the route time as close to the budget as possible from below).
     Expected leg times: ``edge_times`` ((m,) or (m, 2) seconds, column 1 the reverse direction), or
         computed from the vehicle: cost_model "paper" (l_ij / V + delays) or "physical" (the
@@ -110,7 +111,7 @@ def plan_route(
     if not isinstance(solver, str):
         raise ValueError(f"solver = {solver!r}: must be 'foa+ls', 'foa' or 'nlopt:<ALGORITHM>'")
     if not isinstance(objective, str):
-        raise ValueError(f"objective = {objective!r}: must be 'score' or 'time_fit'")
+        raise ValueError(f"objective = {objective!r}: must be 'score', 'score_fill' or 'time_fit'")
     if not isinstance(cost_model, str):
         raise ValueError(f"cost_model = {cost_model!r}: must be 'physical' or 'paper'")
     seed = _options.seed_value(seed)

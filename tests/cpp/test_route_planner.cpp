@@ -27,18 +27,25 @@ RoutePlannerOptions seeded(std::uint64_t seed, const std::string& solver = "foa+
 }
 
 /// Every edge-simple walk start -> target within the budget: the best score and, at that score,
-/// the least time.
-std::pair<double, double> brute_force(const OperatingGraph& g, const RouteRequest& r) {
+/// the least and the most time.
+struct Optimum {
+    double score, least_time, most_time;
+};
+Optimum brute_force(const OperatingGraph& g, const RouteRequest& r) {
     std::vector<char> used(static_cast<std::size_t>(g.n_edges()), 0);
     for (int e : r.removed_edges) used[static_cast<std::size_t>(e)] = 1;
     std::vector<int> count(static_cast<std::size_t>(g.n_nodes()), 0);
     std::vector<char> collected(static_cast<std::size_t>(g.n_nodes()), 0);
     for (int c : r.collected) collected[static_cast<std::size_t>(c)] = 1;
-    double best_score = -1.0, best_time = 0.0;
+    Optimum best{-1.0, 0.0, 0.0};
     std::function<void(int, double, double)> walk = [&](int u, double time, double score) {
-        if (u == r.target && (score > best_score + 1e-9 || (std::abs(score - best_score) <= 1e-9 && time < best_time))) {
-            best_score = score;
-            best_time = time;
+        if (u == r.target) {
+            if (score > best.score + 1e-9) {
+                best = {score, time, time};
+            } else if (std::abs(score - best.score) <= 1e-9) {
+                best.least_time = std::min(best.least_time, time);
+                best.most_time = std::max(best.most_time, time);
+            }
         }
         for (int v : g.neighbors(u)) {
             const int e = g.edge_index(u, v);
@@ -54,7 +61,7 @@ std::pair<double, double> brute_force(const OperatingGraph& g, const RouteReques
     };
     ++count[static_cast<std::size_t>(r.start)];
     walk(r.start, 0.0, collected[static_cast<std::size_t>(r.start)] ? 0.0 : g.scores()(r.start));
-    return {best_score, best_time};
+    return best;
 }
 
 void expect_valid(const OperatingGraph& g, const RouteRequest& r, const Route& route) {
@@ -86,7 +93,9 @@ TEST(RoutePlanner, EveryRouteIsValidOnRandomGraphs) {
         for (double factor : {0.5, 1.0, 1.5, 3.0, 8.0}) {
             r.budget = shortest * factor + (target == 0 ? 2000.0 * factor : 0.0);
             for (const char* solver : {"foa+ls", "foa", "nlopt:GN_CRS2_LM"}) {
-                const Route route = plan_route(g, r, seeded(seed, solver));
+                RoutePlannerOptions o = seeded(seed, solver);
+                o.objective = static_cast<RouteObjective>(seed % 3);  // score, score_fill, time_fit in turn
+                const Route route = plan_route(g, r, o);
                 SCOPED_TRACE(std::string(solver) + " seed " + std::to_string(seed) + " factor " + std::to_string(factor));
                 if (r.budget < shortest * (1 - 1e-12)) {
                     EXPECT_EQ(route.status, RouteStatus::Infeasible);
@@ -101,6 +110,7 @@ TEST(RoutePlanner, EveryRouteIsValidOnRandomGraphs) {
 }
 
 TEST(RoutePlanner, ExactOptimumOnSmallGraphs) {
+    int longest = 0, cases = 0;  // score_fill routes as long as the longest optimum
     for (std::uint64_t seed = 0; seed < 12; ++seed) {
         RandomGraphOptions go;
         go.n_nodes = 8;
@@ -114,13 +124,49 @@ TEST(RoutePlanner, ExactOptimumOnSmallGraphs) {
         const double shortest = g.shortest_times(0, g.edge_time_table(r.edge_times))[5];
         for (double factor : {1.2, 2.0, 3.5}) {
             r.budget = shortest * factor;
-            const auto [score, time] = brute_force(g, r);
+            const Optimum best = brute_force(g, r);
             const Route route = plan_route(g, r, seeded(seed));
             expect_valid(g, r, route);
-            EXPECT_NEAR(route.score, score, 1e-9) << "seed " << seed << " factor " << factor;
-            EXPECT_LE(route.time, time * (1 + 1e-9) + 1e-9) << "ties go to the shorter time";
+            EXPECT_NEAR(route.score, best.score, 1e-9) << "seed " << seed << " factor " << factor;
+            EXPECT_LE(route.time, best.least_time * (1 + 1e-9) + 1e-9) << "ties go to the shorter time";
+            RoutePlannerOptions fill = seeded(seed);
+            fill.objective = RouteObjective::ScoreFill;
+            const Route filled = plan_route(g, r, fill);
+            expect_valid(g, r, filled);
+            EXPECT_NEAR(filled.score, best.score, 1e-9) << "seed " << seed << " factor " << factor;
+            // The fill is a heuristic (the longest walk is a longest-path problem): never shorter than
+            // the shortest optimum, close to the longest, and the longest on most graphs.
+            EXPECT_GE(filled.time, best.least_time * (1 - 1e-9) - 1e-9) << "seed " << seed << " factor " << factor;
+            EXPECT_GE(filled.time, 0.85 * best.most_time) << "seed " << seed << " factor " << factor;
+            longest += filled.time >= best.most_time * (1 - 1e-9);
+            ++cases;
         }
     }
+    EXPECT_GE(longest, cases * 8 / 10) << longest << " of " << cases;
+}
+
+TEST(RoutePlanner, ScoreFillTakesAScorelessLoop) {
+    // 0 - 1 - 2 in a line, and a triangle 1 - 3 - 4 - 1 of nodes worth nothing. With budget for the
+    // loop, score takes the straight route and score_fill the loop too, in either direction.
+    Eigen::MatrixX3d p(5, 3);
+    p << 0, 0, 0, 10, 0, 0, 20, 0, 0, 7, 4, 0, 13, 4, 0;
+    Eigen::MatrixX2i e(5, 2);
+    e << 0, 1, 1, 2, 1, 3, 3, 4, 4, 1;
+    Eigen::VectorXd scores(5);
+    scores << 1, 1, 1, 0, 0;
+    const OperatingGraph g(p, e, scores);
+    RouteRequest r = request_for(g, 0, 2, 40.0);
+    const Route plain = plan_route(g, r, seeded(1));
+    EXPECT_EQ(plain.nodes, (std::vector<int>{0, 1, 2}));
+    RoutePlannerOptions fill = seeded(1);
+    fill.objective = RouteObjective::ScoreFill;
+    const Route filled = plan_route(g, r, fill);
+    expect_valid(g, r, filled);
+    EXPECT_EQ(filled.nodes.size(), 6u);
+    EXPECT_NEAR(filled.time, 20.0 + 5.0 + 6.0 + 5.0, 1e-9);  // the line and the loop 1-3-4-1 (5 + 6 + 5)
+    EXPECT_EQ(filled.score, 3.0);
+    r.budget = 35.0;  // the loop no longer fits
+    EXPECT_EQ(plan_route(g, r, fill).nodes, (std::vector<int>{0, 1, 2}));
 }
 
 TEST(RoutePlanner, TimeFitCostByHand) {

@@ -64,6 +64,22 @@ def test_time_fit_is_the_papers_equation_8():
     assert r.time == pytest.approx(7.0) and r.cost == pytest.approx(5 * 7 / 12)
 
 
+def test_score_fill_fills_the_battery_without_losing_score():
+    # 0-1-2 in a line (10 + 10) and a loop 1-3-4-1 (5 + 6 + 5) through nodes worth nothing: score
+    # ties to the shorter route, score_fill takes the loop when it fits.
+    p = np.array([[0, 0, 0], [10, 0, 0], [20, 0, 0], [7, 4, 0], [13, 4, 0]], float)
+    g = ap.OperatingGraph(p, [[0, 1], [1, 2], [1, 3], [3, 4], [4, 1]], scores=[1, 1, 1, 0, 0])
+    short = ap.plan_route(g, 0, 2, 40.0, V, cost_model="paper", objective="score")
+    fill = ap.plan_route(g, 0, 2, 40.0, V, cost_model="paper", objective="score_fill")
+    assert short.nodes == [0, 1, 2] and short.time == pytest.approx(20.0)
+    assert fill.score == short.score == 3
+    assert fill.time == pytest.approx(36.0) and len(fill.nodes) == 6 and fill.cost == -3
+    assert ap.check_route(g, fill.nodes, 0, 2, 40.0, V, cost_model="paper") == ""
+    assert ap.plan_route(g, 0, 2, 35.0, V, cost_model="paper", objective="score_fill").nodes == [0, 1, 2]
+    with pytest.raises(ValueError, match="objective"):
+        ap.plan_route(g, 0, 2, 40.0, V, objective="fill")
+
+
 def test_determinism_replanning_and_round_trips():
     g = ap.OperatingGraph.random(40, seed=5)
     veh = ap.Vehicle.paper()

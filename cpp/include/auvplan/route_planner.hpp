@@ -21,8 +21,10 @@ namespace auvplan {
 
 /// What a route optimises.
 enum class RouteObjective {
-    Score,    ///< maximise the collected node scores; ties go to the shorter time
-    TimeFit,  ///< eq. 8: T_R as close to the budget as possible from below; ties go to the higher score
+    Score,      ///< maximise the collected node scores; ties go to the shorter time
+    ScoreFill,  ///< maximise the collected node scores; ties go to the time closest to the budget
+                ///< (the mission supervisor's default: the most nodes, then the battery filled)
+    TimeFit,    ///< eq. 8: T_R as close to the budget as possible from below; ties go to the higher score
 };
 RouteObjective route_objective_from_string(const std::string& name);
 std::string to_string(RouteObjective objective);
