@@ -17,28 +17,30 @@ import auvplan as ap
 from auvplan.experiment import batch
 
 
-def paper_missions(n: int):
+def paper_missions(n: int, **options):
     rows = []
     for k in range(n):
         t0 = time.perf_counter()
-        r = ap.run_mission(ap.Scenario.paper(k), seed=k)
+        r = ap.run_mission(ap.Scenario.paper(k), seed=k, **options)
         rows.append((k, r, time.perf_counter() - t0))
     return rows
 
 
 def forecast_study(n: int, error: float):
+    """Each policy with its defaults (reserve: 300 s, a 3 % forecast margin, the learnt bias)."""
     out = {}
-    for policy, extra in (("paper", {}), ("reserve", {"reserve": 300.0})):
-        exhausted, remaining, used = 0, [], []
+    for policy in ("paper", "reserve"):
+        status, remaining, used = {"completed": 0, "battery_exhausted": 0, "infeasible_start": 0}, [], []
         for k in range(n):
             s = ap.Scenario.paper(k)
             s.forecast_error = error
             s.policy = policy
-            r = ap.run_mission(s, seed=k, **extra)
-            exhausted += r.status == "battery_exhausted"
-            remaining.append(r.remaining_time)
-            used.append(r.route_time / r.battery_time)
-        out[policy] = (exhausted, float(np.mean(remaining)), float(np.mean(used)))
+            r = ap.run_mission(s, seed=k)
+            status[r.status] += 1
+            if r.status == "completed":
+                remaining.append(r.remaining_time)
+                used.append(r.route_time / r.battery_time)
+        out[policy] = (status, float(np.mean(remaining)), float(np.mean(used)))
     return out
 
 
@@ -52,6 +54,14 @@ def batch_speedup(n: int):
     return times
 
 
+def headline(rows) -> str:
+    use = [r.route_time / r.battery_time for _, r, _ in rows]
+    return (f"completed {sum(r.status == 'completed' for _, r, _ in rows)}/{len(rows)}, remaining time >= 0 on "
+            f"{sum(r.remaining_time >= 0 for _, r, _ in rows)}/{len(rows)}, mean battery use {100 * np.mean(use):.1f} % "
+            f"(min {100 * min(use):.1f} %), re-routes in {sum(len(r.reroutes) > 0 for _, r, _ in rows)}/{len(rows)} "
+            f"missions, mean nodes visited {np.mean([len(set(r.visited)) for _, r, _ in rows]):.1f}")
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--forecast-missions", type=int, default=200)
@@ -59,11 +69,11 @@ def main() -> None:
     parser.add_argument("--out", type=Path, default=Path(__file__).parent / "results" / "missions.md")
     args = parser.parse_args()
     rows = paper_missions(25)
-    use = [r.route_time / r.battery_time for _, r, _ in rows]
     lines = [
         "# Missions", "",
         f"Produced by `python benchmarks/missions.py` (auvplan {ap.__version__}, Python {platform.python_version()}, "
-        f"{platform.machine()}). `Scenario.paper(k)`, planner seed k, default settings, paper policy.", "",
+        f"{platform.machine()}). `Scenario.paper(k)`, planner seed k, default settings (paper policy, routes by "
+        "`score_fill`: the most nodes, then the battery filled).", "",
         "## The paper's 25 missions", "",
         "| seed | status | nodes visited | re-routes | T_R (s) | remaining (s) | battery use | route compute (s) | "
         "path compute (s) | wall (s) |",
@@ -73,20 +83,27 @@ def main() -> None:
         lines.append(f"| {k} | {r.status} | {len(set(r.visited))} | {len(r.reroutes)} | {r.route_time:.0f} | "
                      f"{r.remaining_time:.0f} | {100 * r.route_time / r.battery_time:.1f} % | "
                      f"{r.route_compute_time:.3f} | {r.path_compute_time:.3f} | {sec:.2f} |")
-    lines += ["",
-              f"Completed {sum(r.status == 'completed' for _, r, _ in rows)}/25, remaining time >= 0 on "
-              f"{sum(r.remaining_time >= 0 for _, r, _ in rows)}/25, mean battery use {100 * np.mean(use):.1f} % "
-              f"(min {100 * min(use):.1f} %), re-routes in {sum(len(r.reroutes) > 0 for _, r, _ in rows)}/25 missions, "
-              f"mean nodes visited {np.mean([len(set(r.visited)) for _, r, _ in rows]):.1f}.", ""]
+    lines += ["", f"Default (`score_fill`): {headline(rows)}.",
+              f"With `route_objective=\"score\"` (ties to the shorter route): {headline(paper_missions(25, route_objective='score'))}.",
+              f"With `route_objective=\"time_fit\"` (eq. 8 first): {headline(paper_missions(25, route_objective='time_fit'))}.",
+              ""]
     study = forecast_study(args.forecast_missions, args.forecast_error)
-    lines += [f"## Forecast error {args.forecast_error} over {args.forecast_missions} missions", "",
-              "| policy | battery exhausted | mean remaining (s) | mean battery use |", "|---|---|---|---|"]
-    for policy, (ex, rem, u) in study.items():
-        lines.append(f"| {policy}{' (reserve 300 s)' if policy == 'reserve' else ''} | {ex}/{args.forecast_missions} | "
+    n = args.forecast_missions
+    lines += [f"## Forecast error {args.forecast_error} over {n} missions (seeds 0-{n - 1})", "",
+              "Truth: the scenario's vortices; forecast: centres moved by 20 % of their radius, radii and circulations "
+              "changed by 20 % (normal, seeded). Remaining time and battery use over the completed missions.", "",
+              "| policy | completed | battery exhausted | not started (no route with the reserve) | mean remaining (s) | "
+              "mean battery use |", "|---|---|---|---|---|---|"]
+    for policy, (st, rem, u) in study.items():
+        name = "reserve (300 s, 3 % margin, learnt bias)" if policy == "reserve" else policy
+        lines.append(f"| {name} | {st['completed']}/{n} | {st['battery_exhausted']}/{n} | {st['infeasible_start']}/{n} | "
                      f"{rem:.0f} | {100 * u:.1f} % |")
-    speed = batch_speedup(8)
-    lines += ["", "## Batch", "",
-              f"8 missions: 1 worker {speed[1]:.1f} s, 2 workers {speed[2]:.1f} s: {speed[1] / speed[2]:.2f}x.", ""]
+    lines += ["", "## Batch (`auvplan batch`, Scenario.paper(0), missions 0..N-1)", "",
+              "| missions | 1 worker (s) | 2 workers (s) | speed-up |", "|---|---|---|---|"]
+    for m in (8, 40):
+        speed = batch_speedup(m)
+        lines.append(f"| {m} | {speed[1]:.1f} | {speed[2]:.1f} | {speed[1] / speed[2]:.2f}x |")
+    lines.append("")
     text = "\n".join(lines)
     print(text)
     args.out.parent.mkdir(parents=True, exist_ok=True)

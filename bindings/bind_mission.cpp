@@ -21,6 +21,8 @@ void bind_mission(py::module_& m) {
             [](MissionOptions& o, const std::string& name) { o.policy = reroute_policy_from_string(name); })
         .def_readwrite("reserve", &MissionOptions::reserve)
         .def_readwrite("early_gain", &MissionOptions::early_gain)
+        .def_readwrite("forecast_margin", &MissionOptions::forecast_margin)
+        .def_readwrite("learn_forecast_error", &MissionOptions::learn_forecast_error)
         .def_readwrite("charge_compute_time", &MissionOptions::charge_compute_time);
 
     py::class_<LegRecord>(m, "LegRecord", "One flown leg")

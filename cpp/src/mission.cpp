@@ -31,6 +31,7 @@ void MissionOptions::validate() const {
     path.validate();
     detail::require_non_negative("reserve", reserve);
     detail::require_non_negative("early_gain", early_gain);
+    detail::require_non_negative("forecast_margin", forecast_margin);
 }
 
 MissionSupervisor::MissionSupervisor(const OperatingGraph& graph, const CurrentField& planning_field,
@@ -51,22 +52,52 @@ MissionSupervisor::MissionSupervisor(const OperatingGraph& graph, const CurrentF
     report_.policy = options_.policy;
     report_.visited = {start};
     edge_times_ = expected_edge_times(graph_, vehicle_, options_.edge_cost_model, &field_);
-    RouteRequest request;
-    request.start = start;
-    request.target = target;  // validated by the planner
-    request.budget = std::max(0.0, battery_time - (options_.policy == ReroutePolicy::Reserve ? options_.reserve : 0.0));
-    request.edge_times = edge_times_;
-    const Route route = route_planner_.plan(graph_, request);
-    report_.route_compute_time += route.wall_time;
+    // At the start nothing is lost by not setting out: the reserve is kept strictly.
+    const Route route = plan_from(start, battery_time, /*may_spend_reserve=*/false);
     if (route.status != RouteStatus::Feasible) {
         report_.status = MissionStatus::InfeasibleStart;
-        report_.message = route.message;
+        report_.message = route.message + (reserve_kept() > 0.0 ? " (the battery less the " +
+                                                                      detail::to_text(reserve_kept()) + " s reserve)"
+                                                                : std::string());
         finished_ = true;
         return;
     }
     route_ = route.nodes;
     report_.first_route = route.nodes;
     if (route_.size() == 1) finish(MissionStatus::Completed, "");
+}
+
+Route MissionSupervisor::plan_from(int node, double time_left, bool may_spend_margins) {
+    RouteRequest request;
+    request.start = node;
+    request.target = target_;  // validated by the planner
+    request.removed_edges = removed_;
+    request.collected = report_.visited;
+    double compute = 0.0;
+    auto attempt = [&](double budget, double factor) {
+        request.budget = std::max(0.0, budget);
+        request.edge_times = edge_times_ * factor;
+        Route route = route_planner_.plan(graph_, request);
+        compute += route.wall_time;
+        return route;
+    };
+    Route route = attempt(time_left - reserve_kept(), forecast_factor());
+    // The margins are there to be spent when nothing fits with them kept: first the reserve,
+    // then the learnt forecast factor (the forecast's own times). Never more than time_left.
+    if (route.status != RouteStatus::Feasible && may_spend_margins && reserve_kept() > 0.0) {
+        route = attempt(time_left, forecast_factor());
+        reserve_spent_ = true;
+        margin_note_ = "nothing fits with the reserve kept back: the reserve is spent";
+    }
+    if (route.status != RouteStatus::Feasible && may_spend_margins && forecast_factor() > 1.0) {
+        route = attempt(time_left, 1.0);
+        reserve_spent_ = factor_spent_ = true;
+        margin_note_ = "nothing fits with the reserve or the forecast margin: both are spent";
+    }
+    report_.route_compute_time += compute;
+    route.wall_time = compute;
+    last_budget_ = request.budget;
+    return route;
 }
 
 bool MissionSupervisor::done() const { return finished_; }
@@ -76,9 +107,21 @@ double MissionSupervisor::remaining() const {
            (options_.charge_compute_time ? report_.route_compute_time + report_.path_compute_time : 0.0);
 }
 
+double MissionSupervisor::reserve_kept() const {
+    return options_.policy == ReroutePolicy::Reserve && !reserve_spent_ ? options_.reserve : 0.0;
+}
+
+double MissionSupervisor::forecast_factor() const {
+    if (options_.policy != ReroutePolicy::Reserve || factor_spent_) return 1.0;
+    // The legs flown so far tell how optimistic the forecast is along the paths actually planned.
+    const double bias =
+        options_.learn_forecast_error && flown_planned_ > 0.0 ? std::max(1.0, flown_measured_ / flown_planned_) : 1.0;
+    return bias * (1.0 + options_.forecast_margin);
+}
+
 double MissionSupervisor::leg_expected_time(int from, int to) const {
     const int e = graph_.edge_index(from, to);
-    return edge_times_(e, graph_.edges()(e, 0) == from ? 0 : 1);
+    return edge_times_(e, graph_.edges()(e, 0) == from ? 0 : 1) * forecast_factor();
 }
 
 void MissionSupervisor::finish(MissionStatus status, const std::string& message) {
@@ -136,6 +179,11 @@ void MissionSupervisor::report_leg(double measured_time) {
         return;
     }
     const double expected = report_.legs.back().expected_time;
+    const double planned = report_.legs.back().planned_time;
+    if (std::isfinite(planned) && planned > 0.0 && std::isfinite(measured_time)) {
+        flown_planned_ += planned;
+        flown_measured_ += measured_time;
+    }
     if (options_.policy == ReroutePolicy::Paper) {
         if (measured_time > expected * (1 + 1e-12))
             replan("the leg " + std::to_string(from) + " -> " + std::to_string(to) + " took " +
@@ -146,29 +194,22 @@ void MissionSupervisor::report_leg(double measured_time) {
     double rest = 0.0;
     for (std::size_t k = next_; k + 1 < route_.size(); ++k) rest += leg_expected_time(route_[k], route_[k + 1]);
     early_ += expected - measured_time;
-    if (rest > remaining() - options_.reserve)
+    if (rest > remaining() - reserve_kept())
         replan("the rest of the route (" + detail::to_text(rest) + " s) no longer fits the remaining " +
-               detail::to_text(remaining()) + " s less the " + detail::to_text(options_.reserve) + " s reserve");
+               detail::to_text(remaining()) + " s less the " + detail::to_text(reserve_kept()) + " s reserve");
     else if (early_ >= options_.early_gain && early_ > 0.0)
         replan("legs came in " + detail::to_text(early_) + " s early: time to buy more nodes");
 }
 
 void MissionSupervisor::replan(const std::string& reason) {
-    RouteRequest request;
-    request.start = current_;
-    request.target = target_;
-    const double reserve = options_.policy == ReroutePolicy::Reserve ? options_.reserve : 0.0;
-    request.budget = std::max(0.0, remaining() - reserve);
-    request.edge_times = edge_times_;
-    request.removed_edges = removed_;
-    request.collected = report_.visited;
-    const Route route = route_planner_.plan(graph_, request);
-    report_.route_compute_time += route.wall_time;
+    const Route route = plan_from(current_, remaining());
     RerouteRecord record;
     record.at_node = current_;
     record.reason = reason;
+    if (!margin_note_.empty()) record.reason += "; " + margin_note_;
+    margin_note_.clear();
     record.old_route.assign(route_.begin() + static_cast<std::ptrdiff_t>(next_), route_.end());
-    record.remaining_time = request.budget;
+    record.remaining_time = last_budget_;
     record.compute_time = route.wall_time;
     early_ = 0.0;
     if (route.status != RouteStatus::Feasible) {

@@ -410,6 +410,8 @@ class MissionOptions:
     policy: str
     reserve: float
     early_gain: float
+    forecast_margin: float
+    learn_forecast_error: bool
     charge_compute_time: bool
     def __init__(self) -> None: ...
 

@@ -60,6 +60,7 @@ def summary(results: List[tuple], seed: int) -> Dict[str, Any]:
         "mean_remaining_time": float(np.mean([r["remaining_time"] for r in done])) if done else None,
         "mean_nodes_visited": float(np.mean([len(set(r["visited"])) for r in rows])) if rows else None,
         "mean_reroutes": float(np.mean([r["reroutes"] for r in rows])) if rows else None,
+        "mean_battery_use": float(np.mean([r["route_time"] / r["battery_time"] for r in rows])) if rows else None,
     }
 
 
@@ -158,10 +159,11 @@ def reproduce(out: Path, missions: int = 25, seed: int = 0, progress: bool = Tru
         f"{missions} missions of `Scenario.paper(seed)`, seeds {seed}-{seed + missions - 1}, policy {data['policy']}, "
         f"auvplan {__version__}.",
         "",
-        "| missions completed | mean nodes visited | mean re-routes | mean remaining time (s) | "
+        "| missions completed | mean nodes visited | mean re-routes | mean battery use | mean remaining time (s) | "
         "mean route compute (s) | mean path compute (s) |",
-        "|---|---|---|---|---|---|",
+        "|---|---|---|---|---|---|---|",
         f"| {data['completed']}/{missions} | {data['mean_nodes_visited']:.1f} | {data['mean_reroutes']:.1f} | "
+        f"{100 * data['mean_battery_use']:.1f} % | "
         + (f"{data['mean_remaining_time']:.1f}" if data["mean_remaining_time"] is not None else "-")
         + f" | {np.mean([r['route_compute_time'] for r in rows]):.3f} | "
           f"{np.mean([r['path_compute_time'] for r in rows]):.3f} |",

@@ -173,17 +173,18 @@ def run_mission(scenario: Scenario, seed: int = 0, **options: Any) -> "_core.Mis
 
     seed: the planners' seed (and the forecast error's). options: policy ("paper" | "reserve"),
     reserve, early_gain, charge_compute_time, and the planners' options prefixed route_ or path_
-    (route_kicks, path_iterations, ...).
+    (route_objective "score_fill" (default) | "score" | "time_fit", route_solver, route_kicks,
+    path_solver, path_iterations, ...).
     """
     seed = _options.seed_value(seed)
     scenario.validate()
     o = _core.MissionOptions()
     o.policy = scenario.policy
     targets = _options.fields(o, exclude=("route", "path", "edge_cost_model"))
-    targets.update(_options.fields(o.route, "route_", exclude=("solver", "objective", "settings")))
+    targets.update(_options.fields(o.route, "route_", exclude=("settings",)))
     targets.update(_options.fields(o.route.settings.foa, "route_", exclude=("seed", "initial_population", "callback")))
     targets.update(_options.fields(o.path.settings.foa, "path_", exclude=("seed", "initial_population", "callback")))
-    targets.update(_options.fields(o.path, "path_", exclude=("solver", "settings", "problem", "reference",
+    targets.update(_options.fields(o.path, "path_", exclude=("settings", "problem", "reference",
                                                              "initial_path")))
     _options.apply(options, targets, "run_mission")
     o.route.settings.foa.seed = o.route.settings.nlopt.seed = seed

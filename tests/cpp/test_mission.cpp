@@ -155,4 +155,181 @@ TEST(Mission, RejectsMisuse) {
     m.plan_next_leg();
     EXPECT_THROW(m.report_leg(-1.0), std::invalid_argument);
     EXPECT_THROW(reroute_policy_from_string("lazy"), std::invalid_argument);
+    bad = quick();
+    bad.forecast_margin = -0.1;
+    EXPECT_THROW(MissionSupervisor(s.graph, s.field, s.vehicle, 7200.0, 0, 39, bad), std::invalid_argument);
+}
+
+// A hand-built graph in still water at 1 m/s, where every time is a length and every decision
+// can be worked out by hand:
+//
+//            3 (1500, 500)
+//           /  \
+//   0 ---- 1 ---- 2        0-1 and 1-2: 1000 s; 1-3 and 3-2: 707.1 s
+//
+// Start 0, target 2. With 2 414.2 s or more the route is 0-1-3-2 (all four nodes), else 0-1-2.
+namespace {
+struct Diamond {
+    OperatingGraph graph = [] {
+        Eigen::MatrixX3d p(4, 3);
+        p << 0, 0, 0, 1000, 0, 0, 2000, 0, 0, 1500, 500, 0;
+        Eigen::MatrixX2i e(4, 2);
+        e << 0, 1, 1, 2, 1, 3, 3, 2;
+        return OperatingGraph(p, e);
+    }();
+    UniformCurrentField still{0.0, 0.0};
+    Vehicle vehicle = Vehicle::unconstrained(1.0);
+    double detour = 2.0 * std::hypot(500.0, 500.0);  // 1-3-2
+};
+
+MissionOptions by_hand(ReroutePolicy policy, double reserve = 0.0) {
+    MissionOptions o = quick();
+    o.policy = policy;
+    o.reserve = reserve;
+    o.forecast_margin = 0.0;
+    return o;
+}
+}  // namespace
+
+TEST(MissionByHand, PaperPolicyReroutesOnlyOnAnOverrunAndDropsWhatNoLongerFits) {
+    const Diamond d;
+    const double battery = 2500.0;  // the detour fits with 85.8 s to spare
+    {
+        MissionSupervisor m(d.graph, d.still, d.vehicle, battery, 0, 2, by_hand(ReroutePolicy::Paper));
+        EXPECT_EQ(m.planned_route(), (std::vector<int>{0, 1, 3, 2}));
+        m.plan_next_leg();
+        m.report_leg(1000.0);  // on time: carry on
+        EXPECT_TRUE(m.report().reroutes.empty());
+        EXPECT_EQ(m.current_node(), 1);
+    }
+    {
+        // 50 s late: a re-route, and the detour (1 414.2 s) still fits the 1 450 s left.
+        MissionSupervisor m(d.graph, d.still, d.vehicle, battery, 0, 2, by_hand(ReroutePolicy::Paper));
+        m.plan_next_leg();
+        m.report_leg(1050.0);
+        const MissionReport r = m.report();
+        ASSERT_EQ(r.reroutes.size(), 1u);
+        EXPECT_EQ(r.reroutes[0].at_node, 1);
+        EXPECT_NEAR(r.reroutes[0].remaining_time, 1450.0, 1e-9);
+        EXPECT_EQ(r.reroutes[0].old_route, (std::vector<int>{1, 3, 2}));
+        EXPECT_EQ(r.reroutes[0].new_route, (std::vector<int>{1, 3, 2}));
+    }
+    {
+        // 100 s late: 1 400 s left, the detour no longer fits: straight on to the target.
+        MissionSupervisor m(d.graph, d.still, d.vehicle, battery, 0, 2, by_hand(ReroutePolicy::Paper));
+        m.plan_next_leg();
+        m.report_leg(1100.0);
+        ASSERT_EQ(m.report().reroutes.size(), 1u);
+        EXPECT_EQ(m.planned_route(), (std::vector<int>{1, 2}));
+        m.plan_next_leg();
+        m.report_leg(1000.0);
+        const MissionReport r = m.report();
+        EXPECT_EQ(r.status, MissionStatus::Completed);
+        EXPECT_EQ(r.visited, (std::vector<int>{0, 1, 2}));
+        EXPECT_NEAR(r.remaining_time, 400.0, 1e-9);
+        EXPECT_EQ(r.score, 3.0);
+    }
+    {
+        // 600 s late: 900 s left, not even 1-2 fits: the battery is declared exhausted.
+        MissionSupervisor m(d.graph, d.still, d.vehicle, battery, 0, 2, by_hand(ReroutePolicy::Paper));
+        m.plan_next_leg();
+        m.report_leg(1600.0);
+        EXPECT_TRUE(m.done());
+        EXPECT_EQ(m.report().status, MissionStatus::BatteryExhausted);
+        EXPECT_NE(m.report().message.find("no route"), std::string::npos);
+    }
+}
+
+TEST(MissionByHand, SimulatedRunFliesTheWholeDetour) {
+    const Diamond d;
+    MissionSupervisor m(d.graph, d.still, d.vehicle, 2500.0, 0, 2, by_hand(ReroutePolicy::Paper));
+    const MissionReport r = m.run(d.still);  // truth = forecast, still water: every leg on time
+    EXPECT_EQ(r.status, MissionStatus::Completed);
+    EXPECT_EQ(r.visited, (std::vector<int>{0, 1, 3, 2}));
+    EXPECT_TRUE(r.reroutes.empty());
+    EXPECT_NEAR(r.route_time, 1000.0 + d.detour, 1e-3);
+    expect_consistent(r, 0);
+}
+
+TEST(MissionByHand, ReservePolicyDecisions) {
+    const Diamond d;
+    {
+        // Reserve 100 s of 2 600: 2 500 to plan with, the detour fits. 50 s late with 1 550 left:
+        // the rest (1 414.2) fits 1 450, no re-route without learning ...
+        MissionOptions o = by_hand(ReroutePolicy::Reserve, 100.0);
+        o.learn_forecast_error = false;
+        MissionSupervisor m(d.graph, d.still, d.vehicle, 2600.0, 0, 2, o);
+        EXPECT_EQ(m.planned_route(), (std::vector<int>{0, 1, 3, 2}));
+        m.plan_next_leg();
+        m.report_leg(1050.0);
+        EXPECT_TRUE(m.report().reroutes.empty());
+        EXPECT_EQ(m.planned_route(), (std::vector<int>{0, 1, 3, 2}));
+    }
+    {
+        // ... but learning that the forecast is 5 % optimistic, the rest costs 1 484.9 > 1 450:
+        // re-route, and at 5 % slower the detour does not fit: 1-2.
+        MissionSupervisor m(d.graph, d.still, d.vehicle, 2600.0, 0, 2, by_hand(ReroutePolicy::Reserve, 100.0));
+        const LocalPath& leg = m.plan_next_leg();
+        m.report_leg(1.05 * leg.travel_time);
+        const MissionReport r = m.report();
+        ASSERT_EQ(r.reroutes.size(), 1u);
+        EXPECT_NE(r.reroutes[0].reason.find("no longer fits"), std::string::npos);
+        EXPECT_EQ(m.planned_route(), (std::vector<int>{1, 2}));
+    }
+    {
+        // Reserve 100 s of 2 450: 2 350 to plan with, only 0-1-2. 100 s early: 1 450 left after
+        // the reserve buys the detour (early_gain 50 s).
+        MissionOptions o = by_hand(ReroutePolicy::Reserve, 100.0);
+        o.early_gain = 50.0;
+        MissionSupervisor m(d.graph, d.still, d.vehicle, 2450.0, 0, 2, o);
+        EXPECT_EQ(m.planned_route(), (std::vector<int>{0, 1, 2}));
+        m.plan_next_leg();
+        m.report_leg(900.0);
+        const MissionReport r = m.report();
+        ASSERT_EQ(r.reroutes.size(), 1u);
+        EXPECT_NE(r.reroutes[0].reason.find("early"), std::string::npos);
+        EXPECT_NEAR(r.reroutes[0].remaining_time, 1450.0, 1e-9);
+        EXPECT_EQ(m.planned_route(), (std::vector<int>{1, 3, 2}));
+    }
+    {
+        // Reserve 300 s of 2 600: only 0-1-2 with the reserve kept. 400 s late, 1 200 left: 1-2
+        // (1 000 s) does not fit with the reserve (900 s) but does without: the reserve is spent.
+        MissionOptions o = by_hand(ReroutePolicy::Reserve, 300.0);
+        o.learn_forecast_error = false;
+        MissionSupervisor m(d.graph, d.still, d.vehicle, 2600.0, 0, 2, o);
+        EXPECT_EQ(m.planned_route(), (std::vector<int>{0, 1, 2}));
+        m.plan_next_leg();
+        m.report_leg(1400.0);
+        MissionReport r = m.report();
+        ASSERT_EQ(r.reroutes.size(), 1u);
+        EXPECT_NE(r.reroutes[0].reason.find("reserve is spent"), std::string::npos);
+        EXPECT_NEAR(r.reroutes[0].remaining_time, 1200.0, 1e-9);
+        EXPECT_EQ(m.planned_route(), (std::vector<int>{1, 2}));
+        m.plan_next_leg();
+        m.report_leg(1000.0);
+        r = m.report();
+        EXPECT_EQ(r.status, MissionStatus::Completed);
+        EXPECT_EQ(r.reroutes.size(), 1u);  // no further re-plans once the reserve is spent
+        EXPECT_NEAR(r.remaining_time, 200.0, 1e-9);
+    }
+    {
+        // At the start the reserve is kept strictly: 0-1-2 needs 2 000 s, the battery less the
+        // reserve is 1 900: do not set out.
+        MissionSupervisor m(d.graph, d.still, d.vehicle, 2200.0, 0, 2, by_hand(ReroutePolicy::Reserve, 300.0));
+        EXPECT_TRUE(m.done());
+        EXPECT_EQ(m.report().status, MissionStatus::InfeasibleStart);
+        EXPECT_NE(m.report().message.find("reserve"), std::string::npos);
+        // The paper policy sets out.
+        MissionSupervisor paper(d.graph, d.still, d.vehicle, 2200.0, 0, 2, by_hand(ReroutePolicy::Paper));
+        EXPECT_FALSE(paper.done());
+        EXPECT_EQ(paper.planned_route(), (std::vector<int>{0, 1, 2}));
+    }
+    {
+        // The forecast margin is a fraction of the time flown: 10 % makes the detour 2 655.6 s,
+        // more than 2 600 - 0: 0-1-2.
+        MissionOptions o = by_hand(ReroutePolicy::Reserve, 0.0);
+        o.forecast_margin = 0.1;
+        MissionSupervisor m(d.graph, d.still, d.vehicle, 2600.0, 0, 2, o);
+        EXPECT_EQ(m.planned_route(), (std::vector<int>{0, 1, 2}));
+    }
 }

@@ -65,6 +65,25 @@ def test_forecast_error_and_reserve_policy():
     assert not math.isnan(r.remaining_time)
 
 
+def test_mission_route_objective_and_margins():
+    # A mission's routes fill the battery by default (score_fill); score is selectable.
+    assert ap.MissionOptions().route.objective == "score_fill"
+    assert ap.MissionOptions().reserve == 300.0 and ap.MissionOptions().forecast_margin == 0.03
+    s = ap.Scenario.paper(3)
+    filled = ap.run_mission(s, seed=3, **QUICK)
+    plain = ap.run_mission(s, seed=3, route_objective="score", **QUICK)
+    assert len(set(filled.visited)) >= len(set(plain.visited)) - 1
+    assert filled.route_time >= plain.route_time - 1.0
+    s.policy = "reserve"
+    s.forecast_error = 0.2
+    r = ap.run_mission(s, seed=3, forecast_margin=0.05, learn_forecast_error=True, **QUICK)
+    assert r.status in ("completed", "infeasible_start")
+    with pytest.raises(ValueError, match="forecast_margin"):
+        ap.run_mission(s, forecast_margin=-0.5)
+    with pytest.raises(ValueError, match="objective"):
+        ap.run_mission(s, route_objective="most")
+
+
 def test_run_mission_bad_options():
     with pytest.raises(ValueError, match="warp"):
         ap.run_mission(ap.Scenario.paper(0), warp=1)

@@ -27,15 +27,27 @@ ReroutePolicy reroute_policy_from_string(const std::string& name);
 std::string to_string(ReroutePolicy policy);
 
 struct MissionOptions {
-    RoutePlannerOptions route;
+    /// The route planner's options; a mission's routes default to the score_fill objective (the
+    /// most node score, then the battery filled: the paper's missions end with little time left).
+    RoutePlannerOptions route = [] {
+        RoutePlannerOptions o;
+        o.objective = RouteObjective::ScoreFill;
+        return o;
+    }();
     LocalPathOptions path;
     /// How the expected leg times t_ij are computed (physical: straight legs through the field).
     CostModel edge_cost_model = CostModel::Physical;
     ReroutePolicy policy = ReroutePolicy::Paper;
-    /// Reserve policy: seconds kept back from every re-plan's budget.
-    double reserve = 0.0;
+    /// Reserve policy: seconds kept back from every plan's budget.
+    double reserve = 300.0;
     /// Reserve policy: re-plan when legs came in early by at least this many seconds in total.
     double early_gain = 300.0;
+    /// Reserve policy: expected times are scaled by 1 + forecast_margin (a forecast error grows
+    /// with the time flown through it, which a fixed reserve does not) ...
+    double forecast_margin = 0.03;
+    /// ... and by the bias the legs flown so far showed: their flown time over their planned
+    /// time (never below 1), so that a forecast that proved optimistic is not trusted again.
+    bool learn_forecast_error = true;
     /// Charge the planners' compute time against the battery.
     bool charge_compute_time = false;
     void validate() const;
@@ -110,9 +122,19 @@ public:
 
 private:
     void replan(const std::string& reason);
+    /// A route from `node` to the target in `time_left` (less the reserve under the reserve
+    /// policy), flown edges removed, visited nodes collected, expected times scaled by the learnt
+    /// forecast factor; when nothing fits and may_spend_margins, the reserve and then the factor
+    /// are given up. The compute time of every attempt is booked.
+    Route plan_from(int node, double time_left, bool may_spend_margins = true);
     void finish(MissionStatus status, const std::string& message);
     double remaining() const;
     double leg_expected_time(int from, int to) const;
+    /// The time kept back from plans: the reserve under the reserve policy until a plan needed it.
+    double reserve_kept() const;
+    /// What expected times are scaled by: 1 under the paper policy; the margin times the learnt
+    /// bias under the reserve policy, until a plan needed it given up.
+    double forecast_factor() const;
 
     const OperatingGraph& graph_;
     const CurrentField& field_;
@@ -127,6 +149,11 @@ private:
     double clock_ = 0.0;      ///< mission time flown (s)
     double early_ = 0.0;      ///< time gained on legs since the last re-plan (s)
     std::vector<int> removed_;
+    bool reserve_spent_ = false;  ///< a plan needed the reserve
+    double flown_planned_ = 0.0, flown_measured_ = 0.0;  ///< Σ planned and Σ flown leg times (s)
+    bool factor_spent_ = false;     ///< a plan needed the forecast factor given up
+    std::string margin_note_;       ///< what the last plan had to give up, for its re-route record
+    double last_budget_ = 0.0;    ///< the budget the last plan was given (s)
     bool has_path_ = false;
     bool finished_ = false;
     LocalPath next_path_;
