@@ -1,0 +1,85 @@
+"""Planning calls release the GIL, and a seed gives the same mission alone, in threads beside
+others, and in batch worker processes."""
+
+import sys
+import threading
+import time
+from concurrent.futures import ThreadPoolExecutor
+
+import numpy as np
+
+import auvplan as ap
+from auvplan.experiment import batch
+
+FIELD = ap.LambVortexField.random(11, seed=4, peak_speed_ratio=0.5)
+V = ap.Vehicle.paper()
+
+
+def leg(seed):
+    return ap.plan_local_path([500.0, 500.0, 10.0], [3500.0, 2500.0, 10.0], FIELD, V, seed=seed)
+
+
+def route(seed):
+    g = ap.OperatingGraph.random(300, seed=seed)
+    return ap.plan_route(g, 0, 299, 40000.0, V, seed=seed, cost_model="paper")
+
+
+def test_the_gil_is_released_while_planning():
+    # Count in Python while another thread is inside one planning call. Were the GIL held through
+    # the call, the count could move at most for about one switch interval (the interpreter hands
+    # the GIL over at most that often); released, it moves for the whole call.
+    g = ap.OperatingGraph.random(400, seed=1)
+    request = ap.route.request(g, 0, 399, 60000.0, V, cost_model="paper")
+    options = ap.RoutePlannerOptions()
+    options.kicks = 3000
+    count = 0
+    marks = {}
+    done = threading.Event()
+
+    def plan():
+        marks["start"] = count
+        ap._core._plan_route(g, request, options)
+        marks["end"] = count
+        done.set()
+
+    never = threading.Event()
+    rate_start = time.perf_counter()  # the counting rate of the same loop, to size the bound
+    while not never.is_set() and count < 200000:
+        count += 1
+    per_second = count / (time.perf_counter() - rate_start)
+    count = 0
+    t = threading.Thread(target=plan)
+    t.start()
+    while not done.is_set():
+        count += 1
+    t.join()
+    held_at_most = 2 * per_second * sys.getswitchinterval()
+    assert marks["end"] - marks["start"] > 10 * held_at_most
+
+
+def test_two_threads_plan_the_same_as_one_after_the_other():
+    seeds = [3, 4, 5, 6]
+    alone_legs = [leg(s) for s in seeds]
+    alone_routes = [route(s) for s in seeds]
+    with ThreadPoolExecutor(max_workers=2) as pool:
+        threaded_legs = list(pool.map(leg, seeds))
+        threaded_routes = list(pool.map(route, seeds))
+    for a, b in zip(alone_legs, threaded_legs):
+        assert a.travel_time == b.travel_time and np.array_equal(a.points, b.points)
+    for a, b in zip(alone_routes, threaded_routes):
+        assert a.nodes == b.nodes and a.time == b.time
+
+
+def _mission(k):
+    r = ap.run_mission(ap.Scenario.paper(k), seed=k)
+    return list(r.visited), r.route_time, r.remaining_time, r.status
+
+
+def test_missions_are_identical_alone_in_threads_and_in_batch_workers(tmp_path):
+    alone = [_mission(k) for k in range(4)]
+    with ThreadPoolExecutor(max_workers=2) as pool:
+        threaded = list(pool.map(_mission, range(4)))
+    assert threaded == alone
+    data = batch(ap.Scenario.paper(0), 4, tmp_path, workers=2, progress=False)
+    in_workers = [(m["visited"], m["route_time"], m["remaining_time"], m["status"]) for m in data["missions"]]
+    assert in_workers == alone
