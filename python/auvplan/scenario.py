@@ -58,10 +58,13 @@ class Scenario:
             value = getattr(self, name)
             if isinstance(value, bool) or not isinstance(value, int):
                 raise ValueError(f"{name} = {value!r}: must be an integer")
-        if self.n_nodes < 2:
-            raise ValueError(f"n_nodes = {self.n_nodes}: must be at least 2")
-        if self.grid < 2:
-            raise ValueError(f"grid = {self.grid}: must be at least 2")
+        # Bounds keep a typo from exhausting the machine (a graph's rows of fastest times grow
+        # with n_nodes², a sampled field with grid²).
+        for name, low, high in (("n_nodes", 2, 100_000), ("grid", 2, 2_000), ("n_vortices", 1, 10_000),
+                                ("k_nearest", 1, 1_000)):
+            value = getattr(self, name)
+            if not low <= value <= high:
+                raise ValueError(f"{name} = {value}: must be between {low} and {high}")
         for name in ("extent_x", "extent_y", "extent_z", "radius_min", "radius_max", "speed_knots", "battery_time"):
             value = getattr(self, name)
             if isinstance(value, bool) or not isinstance(value, (int, float)) or not (math.isfinite(value) and value > 0):
@@ -165,7 +168,11 @@ class Scenario:
         p = Path(path)
         if not p.is_file():
             raise ValueError(f"scenario = {str(path)!r}: no such file")
-        return Scenario.from_toml(p.read_text())
+        try:
+            text = p.read_text(encoding="utf-8")
+        except UnicodeDecodeError as e:
+            raise ValueError(f"scenario = {str(path)!r}: not UTF-8 text (byte {e.start})") from None
+        return Scenario.from_toml(text)
 
 
 def run_mission(scenario: Scenario, seed: int = 0, **options: Any) -> "_core.MissionReport":
