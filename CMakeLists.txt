@@ -13,6 +13,12 @@ option(AUVPLAN_BUILD_TESTS "Build the C++ tests" ${_auvplan_top})
 option(AUVPLAN_BUILD_EXAMPLES "Build the C++ examples" ${_auvplan_top})
 option(AUVPLAN_BUILD_PYTHON "Build the Python bindings" OFF)
 option(AUVPLAN_BUILD_BENCHMARKS "Build the C++ benchmark programs" ${_auvplan_top})
+option(AUVPLAN_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+if(AUVPLAN_SANITIZE)
+  # Any report fails the program (no recovery), so a ctest run is clean or red.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)

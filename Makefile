@@ -10,10 +10,10 @@ VENV ?= .venv
 BUILD ?= build/cpp
 JOBS ?= $(shell nproc)
 DEB_PACKAGES := g++ libeigen3-dev libnlopt-cxx-dev libgtest-dev
-PY_TOOLS := numpy pytest matplotlib "dask[distributed]" "scikit-build-core>=0.10" "pybind11>=2.12" cmake ninja
+PY_TOOLS := numpy pytest hypothesis matplotlib "dask[distributed]" "scikit-build-core>=0.10" "pybind11>=2.12" cmake ninja
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
-.PHONY: test deps venv cpp cpp-test python python-test bench reproduce clean
+.PHONY: test deps venv cpp cpp-test sanitize python python-test bench reproduce clean
 
 test: cpp-test python-test
 
@@ -41,6 +41,16 @@ cpp: deps venv
 
 cpp-test: cpp
 	cd $(BUILD) && PATH=$(abspath $(VENV))/bin:$$PATH ctest -j $(JOBS) --output-on-failure
+
+# The C++ tests built with AddressSanitizer and UndefinedBehaviorSanitizer (CI runs it after test).
+# The install/find_package tests are left out: they build a consumer without the sanitizers.
+SANITIZE_BUILD ?= build/sanitize
+sanitize: deps venv
+	$(VENV)/bin/cmake -S . -B $(SANITIZE_BUILD) -G Ninja -DCMAKE_MAKE_PROGRAM=$(abspath $(VENV))/bin/ninja \
+	  -DCMAKE_BUILD_TYPE=RelWithDebInfo -DAUVPLAN_SANITIZE=ON -DAUVPLAN_BUILD_TESTS=ON -DAUVPLAN_BUILD_BENCHMARKS=OFF
+	$(VENV)/bin/cmake --build $(SANITIZE_BUILD) -j $(JOBS)
+	cd $(SANITIZE_BUILD) && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
+	  ctest -j $(JOBS) --output-on-failure -E '^cmake_export'
 
 python: deps venv
 	PATH=$(abspath $(VENV))/bin:$$PATH $(VENV)/bin/python -m pip install -q --no-build-isolation .
