@@ -21,18 +21,24 @@ std::string policy_name(OutOfDomain p) {
     return p == OutOfDomain::Clamp ? "clamp" : p == OutOfDomain::Zero ? "zero" : "error";
 }
 
-/// (ny, nx) or (nt, ny, nx) numpy -> snapshots of Eigen (ny, nx).
-std::vector<Eigen::MatrixXd> snapshots(py::handle obj, const std::string& name, bool timed) {
+/// (ny, nx), (nt, ny, nx) with t, (nz, ny, nx) with z or (nt, nz, ny, nx) with both -> the
+/// snapshots of Eigen (ny, nx), time-major.
+std::vector<Eigen::MatrixXd> snapshots(py::handle obj, const std::string& name, bool timed, bool levels) {
     auto a = to_float_array(obj, name);
-    const long want = timed ? 3 : 2;
-    if (a.ndim() != want)
-        bad(name, obj, timed ? "must be (nt, ny, nx) when t is given, got " + std::to_string(a.ndim()) + " dimension(s)"
-                             : "must be (ny, nx) (or (nt, ny, nx) with t), got " + std::to_string(a.ndim()) +
-                                   " dimension(s)");
-    const long nt = timed ? a.shape(0) : 1, ny = a.shape(want - 2), nx = a.shape(want - 1);
-    std::vector<Eigen::MatrixXd> out(static_cast<std::size_t>(nt), Eigen::MatrixXd(ny, nx));
+    const long want = 2 + (timed ? 1 : 0) + (levels ? 1 : 0);
+    if (a.ndim() != want) {
+        const std::string shape = timed && levels ? "(nt, nz, ny, nx) when t and z are given"
+                                  : timed         ? "(nt, ny, nx) when t is given"
+                                  : levels        ? "(nz, ny, nx) when z is given"
+                                                  : "(ny, nx) (or (nt, ny, nx) with t, (nz, ny, nx) with z)";
+        bad(name, obj, "must be " + shape + ", got " + std::to_string(a.ndim()) + " dimension(s)");
+    }
+    long count = 1;
+    for (long d = 0; d + 2 < want; ++d) count *= a.shape(d);
+    const long ny = a.shape(want - 2), nx = a.shape(want - 1);
+    std::vector<Eigen::MatrixXd> out(static_cast<std::size_t>(count), Eigen::MatrixXd(ny, nx));
     const double* p = a.data();
-    for (long k = 0; k < nt; ++k)
+    for (long k = 0; k < count; ++k)
         for (long j = 0; j < ny; ++j)
             for (long i = 0; i < nx; ++i) out[static_cast<std::size_t>(k)](j, i) = p[(k * ny + j) * nx + i];
     return out;
@@ -118,9 +124,11 @@ void bind_current(py::module_& m) {
     py::class_<GridCurrentField, CurrentField, std::shared_ptr<GridCurrentField>>(
         m, "GridCurrentField",
         "A current map on increasing axes x (nx,), y (ny,): GridCurrentField(x, y, u, v) with u, v (ny, nx), or "
-        "GridCurrentField(x, y, t, u, v) (or t=...) with t (nt,) and u, v (nt, ny, nx); "
-        "bilinear in space, linear in time; out_of_domain 'clamp' (default), 'zero' or 'error'")
-        .def(py::init([](py::object x, py::object y, py::object u, py::object v, py::object t,
+        "GridCurrentField(x, y, t, u, v) (or t=...) with t (nt,) and u, v (nt, ny, nx); z=... (nz,) depth levels "
+        "(m, positive down) with u, v (nz, ny, nx), or (nt, nz, ny, nx) with t too; "
+        "bilinear in space, linear in depth and time; NaN values mark land or missing data (forbidden to the "
+        "planners); out_of_domain 'clamp' (default), 'zero' or 'error' (x, y, t; depth is always clamped)")
+        .def(py::init([](py::object x, py::object y, py::object u, py::object v, py::object t, py::object z,
                          const std::string& out_of_domain) {
                  const OutOfDomain policy = policy_from(out_of_domain);
                  // Both documented orders: (x, y, u, v, t) and (x, y, t, u, v). A snapshot array is
@@ -132,15 +140,18 @@ void bind_current(py::module_& m) {
                      v = t;
                      t = time;
                  }
-                 const bool timed = !t.is_none();
+                 const bool timed = !t.is_none(), levels = !z.is_none();
                  const Eigen::VectorXd tv = timed ? to_vector(t, "t") : Eigen::VectorXd::Zero(1);
-                 return std::make_shared<GridCurrentField>(to_vector(x, "x"), to_vector(y, "y"), tv,
-                                                           snapshots(u, "u", timed), snapshots(v, "v", timed), policy);
+                 const Eigen::VectorXd zv = levels ? to_vector(z, "z") : Eigen::VectorXd::Zero(1);
+                 return std::make_shared<GridCurrentField>(to_vector(x, "x"), to_vector(y, "y"), zv, tv,
+                                                           snapshots(u, "u", timed, levels),
+                                                           snapshots(v, "v", timed, levels), policy);
              }),
              py::arg("x"), py::arg("y"), py::arg("u"), py::arg("v"), py::arg("t") = py::none(), py::kw_only(),
-             py::arg("out_of_domain") = "clamp")
+             py::arg("z") = py::none(), py::arg("out_of_domain") = "clamp")
         .def_property_readonly("x", [](const GridCurrentField& f) { return to_numpy_vector(f.x()); })
         .def_property_readonly("y", [](const GridCurrentField& f) { return to_numpy_vector(f.y()); })
+        .def_property_readonly("z", [](const GridCurrentField& f) { return to_numpy_vector(f.z()); })
         .def_property_readonly("t", [](const GridCurrentField& f) { return to_numpy_vector(f.t()); })
         .def_property_readonly("out_of_domain", [](const GridCurrentField& f) { return policy_name(f.policy()); });
 }

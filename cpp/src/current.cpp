@@ -169,7 +169,11 @@ void check_snapshot(const std::string& name, const Eigen::MatrixXd& m, Eigen::In
     if (m.rows() != ny || m.cols() != nx)
         detail::fail_argument(name + ".shape", "(" + std::to_string(m.rows()) + "," + std::to_string(m.cols()) + ")",
                               "must be (ny, nx) = (" + std::to_string(ny) + "," + std::to_string(nx) + ")");
-    if (!m.allFinite()) detail::fail_argument(name, "NaN or inf entry", "values must be finite");
+    for (Eigen::Index j = 0; j < m.rows(); ++j)
+        for (Eigen::Index i = 0; i < m.cols(); ++i)
+            if (std::isinf(m(j, i)))
+                detail::fail_argument(name + "[" + std::to_string(j) + "," + std::to_string(i) + "]", m(j, i),
+                                      "must be finite, or NaN where there is no water or no data");
 }
 
 /// The cell i and fraction of q on an increasing axis; false (q clamped) outside it. An evenly
@@ -211,24 +215,30 @@ GridCurrentField::GridCurrentField(Eigen::VectorXd x, Eigen::VectorXd y, Eigen::
 
 GridCurrentField::GridCurrentField(Eigen::VectorXd x, Eigen::VectorXd y, Eigen::VectorXd t,
                                    std::vector<Eigen::MatrixXd> u, std::vector<Eigen::MatrixXd> v, OutOfDomain policy)
-    : x_(std::move(x)), y_(std::move(y)), t_(std::move(t)), u_(std::move(u)), v_(std::move(v)), policy_(policy) {
+    : GridCurrentField(std::move(x), std::move(y), Eigen::VectorXd::Zero(1), std::move(t), std::move(u), std::move(v),
+                       policy) {}
+
+GridCurrentField::GridCurrentField(Eigen::VectorXd x, Eigen::VectorXd y, Eigen::VectorXd z, Eigen::VectorXd t,
+                                   std::vector<Eigen::MatrixXd> u, std::vector<Eigen::MatrixXd> v, OutOfDomain policy)
+    : x_(std::move(x)), y_(std::move(y)), z_(std::move(z)), t_(std::move(t)), u_(std::move(u)), v_(std::move(v)),
+      policy_(policy) {
     check_axis("x", x_, 2);
     check_axis("y", y_, 2);
+    check_axis("z", z_, 1);
     check_axis("t", t_, 1);
-    const auto nt = static_cast<std::size_t>(t_.size());
-    if (u_.size() != nt)
-        detail::fail_argument("u.shape[0]", u_.size(), "must equal t.size = " + std::to_string(nt));
-    if (v_.size() != nt)
-        detail::fail_argument("v.shape[0]", v_.size(), "must equal t.size = " + std::to_string(nt));
-    for (std::size_t k = 0; k < nt; ++k) {
-        check_snapshot(nt > 1 ? "u[" + std::to_string(k) + "]" : "u", u_[k], y_.size(), x_.size());
-        check_snapshot(nt > 1 ? "v[" + std::to_string(k) + "]" : "v", v_[k], y_.size(), x_.size());
+    const auto nt = static_cast<std::size_t>(t_.size()), nz = static_cast<std::size_t>(z_.size());
+    const std::string shape = nz > 1 ? "t.size * z.size = " + std::to_string(nt * nz) : "t.size = " + std::to_string(nt);
+    if (u_.size() != nt * nz) detail::fail_argument("u.shape[0]", u_.size(), "must equal " + shape);
+    if (v_.size() != nt * nz) detail::fail_argument("v.shape[0]", v_.size(), "must equal " + shape);
+    for (std::size_t k = 0; k < nt * nz; ++k) {
+        check_snapshot(nt * nz > 1 ? "u[" + std::to_string(k) + "]" : "u", u_[k], y_.size(), x_.size());
+        check_snapshot(nt * nz > 1 ? "v[" + std::to_string(k) + "]" : "v", v_[k], y_.size(), x_.size());
     }
     x_step_ = even_step(x_);
     y_step_ = even_step(y_);
     const Eigen::Index nx = x_.size(), ny = y_.size();
-    uv_.resize(2 * nt * static_cast<std::size_t>(nx * ny));
-    for (std::size_t k = 0; k < nt; ++k)
+    uv_.resize(2 * nt * nz * static_cast<std::size_t>(nx * ny));
+    for (std::size_t k = 0; k < nt * nz; ++k)
         for (Eigen::Index j = 0; j < ny; ++j)
             for (Eigen::Index i = 0; i < nx; ++i) {
                 const std::size_t at = 2 * ((k * static_cast<std::size_t>(ny) + static_cast<std::size_t>(j)) *
@@ -246,9 +256,10 @@ void GridCurrentField::throw_outside(double x, double y, double t) const {
                       detail::to_text(t_(0)) + ", " + detail::to_text(t_(t_.size() - 1)) + "]");
 }
 
-Velocity2 GridCurrentField::velocity(double x, double y, double, double t) const {
-    Eigen::Index i = 0, j = 0, n = 0;
-    double fx = 0.0, fy = 0.0, ft = 0.0;
+Velocity2 GridCurrentField::velocity(double x, double y, double z, double t) const {
+    Eigen::Index i = 0, j = 0, n = 0, l = 0;
+    double fx = 0.0, fy = 0.0, ft = 0.0, fz = 0.0;
+    if (z_.size() > 1) locate(z_, z, l, fz);  // clamped to the levels
     const bool in_x = locate(x_, x, i, fx, x_step_);
     const bool in_y = locate(y_, y, j, fy, y_step_);
     const bool in_t = t_.size() <= 1 || locate(t_, t, n, ft);  // a steady field has every time
@@ -266,8 +277,14 @@ Velocity2 GridCurrentField::velocity(double x, double y, double, double t) const
         return Velocity2((lo[0] * gx + lo[2] * fx) * gy + (hi[0] * gx + hi[2] * fx) * fy,
                          (lo[1] * gx + lo[3] * fx) * gy + (hi[1] * gx + hi[3] * fx) * fy);
     };
-    Velocity2 c = bilinear(n);
-    if (ft > 0.0) c = (1.0 - ft) * c + ft * bilinear(n + 1);
+    const Eigen::Index nz = z_.size();
+    auto at_depth = [&](Eigen::Index time) {
+        Velocity2 c = bilinear(time * nz + l);
+        if (fz > 0.0) c = (1.0 - fz) * c + fz * bilinear(time * nz + l + 1);
+        return c;
+    };
+    Velocity2 c = at_depth(n);
+    if (ft > 0.0) c = (1.0 - ft) * c + ft * at_depth(n + 1);
     return c;
 }
 

@@ -121,7 +121,10 @@ PathCost evaluate(const Eigen::Ref<const Eigen::MatrixX3d>& points, const Curren
                 s_prev = s;
             } else {
                 reachable = false;
-                out.violations.current = std::max(out.violations.current, current_shortfall(d, c, V));
+                // A non-finite current is land or missing data: forbidden, as if it beat the
+                // vehicle by its own speed.
+                const double shortfall = c.allFinite() ? current_shortfall(d, c, V) : V;
+                out.violations.current = std::max(out.violations.current, shortfall);
                 t = kInf;
                 t_eff += dl / (kUnreachableSpeedFraction * V);
                 s_prev = kUnreachableSpeedFraction * V;

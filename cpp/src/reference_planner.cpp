@@ -21,6 +21,7 @@ struct MovePricer {
     const CurrentField& field;
     double speed;
     double slope;       // dz per metre of horizontal travel
+    double depth;       // the leg's mean depth, where the current is read (m)
     double spacing;     // lattice spacing h (m): sets how finely long moves are sampled
     int samples_per_h;
 
@@ -35,7 +36,7 @@ struct MovePricer {
         double t = t0;
         for (int k = 0; k < n; ++k) {
             const Eigen::Vector2d mid = a + delta * ((k + 0.5) / n);
-            const double s = ground_speed(d, field.velocity(mid.x(), mid.y(), 0.0, t), speed);
+            const double s = ground_speed(d, field.velocity(mid.x(), mid.y(), depth, t), speed);
             if (!(s > 0.0)) return kInf;
             t += dl3 / n / s;
         }
@@ -102,7 +103,8 @@ ReferencePath plan_reference_path(const Eigen::Vector3d& start, const Eigen::Vec
     auto position = [&](int node) {
         return Eigen::Vector2d(s2.x() + (node % nx + i0) * h, s2.y() + (node / nx + j0) * h);
     };
-    const MovePricer pricer{field, speed, (goal.z() - start.z()) / L, h, options.samples_per_move};
+    const MovePricer pricer{field, speed, (goal.z() - start.z()) / L, 0.5 * (start.z() + goal.z()), h,
+                            options.samples_per_move};
     const auto moves = stencil(options.stencil_radius);
     const double goal_reach = (options.stencil_radius + 1) * h;
 

@@ -69,6 +69,7 @@ class LambVortexField(CurrentField):
 class GridCurrentField(CurrentField):
     x: FloatArray
     y: FloatArray
+    z: FloatArray
     t: FloatArray
     out_of_domain: str
     def __init__(
@@ -79,6 +80,7 @@ class GridCurrentField(CurrentField):
         v: ArrayLike,
         t: Optional[ArrayLike] = None,
         *,
+        z: Optional[ArrayLike] = None,
         out_of_domain: str = "clamp",
     ) -> None: ...
 

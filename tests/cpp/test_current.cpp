@@ -1,5 +1,7 @@
 #include <auvplan/current.hpp>
 #include <auvplan/error.hpp>
+#include <auvplan/kinematics.hpp>
+#include <auvplan/vehicle.hpp>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -150,9 +152,61 @@ TEST(Grid, ConstructionRejectsBadInput) {
     EXPECT_NE(message([&] { GridCurrentField(bad_x, y, ok, ok); }).find("x[2]"), std::string::npos);
     bad_x(2) = std::nan("");
     EXPECT_NE(message([&] { GridCurrentField(bad_x, y, ok, ok); }).find("x[2]"), std::string::npos);
-    Eigen::MatrixXd nan_u = ok;
-    nan_u(1, 1) = std::nan("");
-    EXPECT_NE(message([&] { GridCurrentField(x, y, nan_u, ok); }).find("u"), std::string::npos);
+    Eigen::MatrixXd inf_u = ok;
+    inf_u(1, 1) = std::numeric_limits<double>::infinity();
+    EXPECT_NE(message([&] { GridCurrentField(x, y, inf_u, ok); }).find("u[1,1]"), std::string::npos);
     EXPECT_NE(message([&] { GridCurrentField(x, y, ok, Eigen::MatrixXd::Zero(3, 2)); }).find("v.shape"),
               std::string::npos);
+    Eigen::VectorXd z(2), t(1);
+    z << 10, 5;  // not increasing
+    t << 0;
+    EXPECT_NE(message([&] { GridCurrentField(x, y, z, t, {ok, ok}, {ok, ok}); }).find("z[1]"), std::string::npos);
+    z << 5, 10;
+    EXPECT_NE(message([&] { GridCurrentField(x, y, z, t, {ok}, {ok, ok}); }).find("t.size * z.size"),
+              std::string::npos);
+}
+
+TEST(Grid, NaNMeansNoWaterAndIsForbidden) {
+    // Land in the east half of a 3 x 3 grid: the current there is NaN, and a leg across it cannot
+    // be flown (infinite time, a current violation), while one in the west is untouched.
+    Eigen::VectorXd x(3), y(3);
+    x << 0, 1000, 2000;
+    y << 0, 1000, 2000;
+    Eigen::MatrixXd u = Eigen::MatrixXd::Zero(3, 3);
+    u.col(2).setConstant(std::nan(""));
+    const GridCurrentField g(x, y, u, Eigen::MatrixXd::Zero(3, 3));
+    EXPECT_TRUE(std::isnan(g.velocity(1500, 500, 0, 0).x()));
+    EXPECT_EQ(g.velocity(500, 500, 0, 0), Velocity2::Zero());
+    const Vehicle vehicle = Vehicle::unconstrained(2.0);
+    Eigen::MatrixX3d across(2, 3), west(2, 3);
+    across << 100, 500, 0, 1900, 500, 0;
+    west << 100, 100, 0, 900, 1900, 0;
+    const PathCost land = path_cost(across, g, vehicle, {});
+    EXPECT_TRUE(std::isinf(land.travel_time));
+    EXPECT_DOUBLE_EQ(land.violations.current, 2.0);
+    EXPECT_NEAR(path_cost(west, g, vehicle, {}).travel_time, std::hypot(800.0, 1800.0) / 2.0, 1e-9);
+}
+
+TEST(Grid, DepthLevelsAreInterpolatedAtTheVehiclesDepth) {
+    // u = 0.1 * depth at levels 0, 50, 200 m, and v = 1 (t = 0) or 3 (t = 100 s): linear in depth
+    // between levels, the nearest level outside them, linear in time on top.
+    Eigen::VectorXd x(2), y(2), z(3), t(2);
+    x << 0, 100;
+    y << 0, 100;
+    z << 0, 50, 200;
+    t << 0, 100;
+    std::vector<Eigen::MatrixXd> u, v;
+    for (int k = 0; k < 2; ++k)
+        for (int l = 0; l < 3; ++l) {
+            u.push_back(Eigen::MatrixXd::Constant(2, 2, 0.1 * z(l)));
+            v.push_back(Eigen::MatrixXd::Constant(2, 2, 1.0 + 2.0 * k));
+        }
+    const GridCurrentField g(x, y, z, t, u, v);
+    EXPECT_EQ(g.z().size(), 3);
+    EXPECT_NEAR(g.velocity(50, 50, 25, 0).x(), 2.5, 1e-12);
+    EXPECT_NEAR(g.velocity(50, 50, 125, 0).x(), 12.5, 1e-12);
+    EXPECT_NEAR(g.velocity(50, 50, -5, 0).x(), 0.0, 1e-12);    // above the first level
+    EXPECT_NEAR(g.velocity(50, 50, 900, 0).x(), 20.0, 1e-12);  // below the last
+    EXPECT_NEAR(g.velocity(50, 50, 125, 25).y(), 1.5, 1e-12);
+    EXPECT_NEAR(g.velocity(50, 50, 125, 25).x(), 12.5, 1e-12);
 }

@@ -107,12 +107,30 @@ def test_time_varying_grid_is_linear_in_time():
         np.testing.assert_allclose(same.velocity([[0.5, 0.5]], t=25.0), [[1.5, -0.25]])
 
 
+def test_nan_is_land_and_depth_levels_interpolate():
+    # NaN marks land: the current there is NaN and a leg over it cannot be flown.
+    u = np.zeros((3, 3))
+    u[:, 2] = np.nan
+    g = ap.GridCurrentField([0, 1000, 2000], [0, 1000, 2000], u, np.zeros((3, 3)))
+    assert np.isnan(g.velocity([[1500.0, 500.0, 0.0]])[0, 0])
+    assert ap.straight_leg_time([100, 500, 0], [1900, 500, 0], g, 2.0) == np.inf
+    assert ap.straight_leg_time([100, 100, 0], [900, 100, 0], g, 2.0) == pytest.approx(400.0)
+    # Levels at 0, 50, 200 m with u = depth / 10: linear between them, the nearest outside.
+    z = np.array([0.0, 50.0, 200.0])
+    uz = np.broadcast_to((z / 10)[:, None, None], (3, 2, 2))
+    d = ap.GridCurrentField([0, 100], [0, 100], uz, np.zeros((3, 2, 2)), z=z)
+    np.testing.assert_allclose(d.velocity([[50, 50, 25], [50, 50, 125], [50, 50, 500]])[:, 0], [2.5, 12.5, 20.0])
+    np.testing.assert_array_equal(d.z, z)
+
+
 @pytest.mark.parametrize(
     "make, name",
     [
         (lambda: ap.GridCurrentField([0, 1, 0.5], [0, 1], np.zeros((2, 3)), np.zeros((2, 3))), "x"),
         (lambda: ap.GridCurrentField([0, np.nan], [0, 1], np.zeros((2, 2)), np.zeros((2, 2))), "x"),
-        (lambda: ap.GridCurrentField([0, 1], [0, 1], np.full((2, 2), np.nan), np.zeros((2, 2))), "u"),
+        (lambda: ap.GridCurrentField([0, 1], [0, 1], np.full((2, 2), np.inf), np.zeros((2, 2))), "u"),
+        (lambda: ap.GridCurrentField([0, 1], [0, 1], np.zeros((2, 2, 2)), np.zeros((2, 2, 2)), z=[5, 5]), "z"),
+        (lambda: ap.GridCurrentField([0, 1], [0, 1], np.zeros((2, 2)), np.zeros((2, 2)), z=[0, 5]), "u"),
         (lambda: ap.GridCurrentField([0, 1], [0, 1], np.zeros((2, 2)), np.zeros((3, 2))), "v"),
         (lambda: ap.GridCurrentField([0, 1], [0, 1], np.zeros((2, 2, 2)), np.zeros((2, 2, 2))), "u"),
         (lambda: ap.GridCurrentField([0, 1], [0, 1], np.zeros((3, 2, 2)), np.zeros((3, 2, 2)), [0, 1]), "u"),

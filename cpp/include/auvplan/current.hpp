@@ -96,9 +96,14 @@ enum class OutOfDomain {
     Error,  ///< throw auvplan::DomainError
 };
 
-/// A current map on rectilinear axes: bilinear in (x, y), linear in t between snapshots.
-/// Axes must be strictly increasing and finite; values finite. With one snapshot the field is
-/// steady. u and v are stored as snapshots of (ny, nx) matrices: row j is y[j], column i is x[i].
+/// A current map on rectilinear axes: bilinear in (x, y), linear in depth z between levels and
+/// in t between snapshots. Axes must be strictly increasing and finite. Values are finite, or NaN
+/// where there is no water (land, below the sea floor) or no data: the current there is NaN and
+/// the planners treat it as forbidden, never as still water; a cell with a NaN corner is NaN. With
+/// one snapshot the field is steady; with one level it is the same at every depth. Above the
+/// first level and below the last the nearest level is used (whatever the out-of-domain policy,
+/// which applies to x, y and t). u and v are stored as snapshots of (ny, nx) matrices: row j is
+/// y[j], column i is x[i]; snapshot k * nz + l is time t[k] at depth z[l].
 class GridCurrentField final : public CurrentField {
 public:
     /// Steady: u, v are (ny, nx).
@@ -108,6 +113,11 @@ public:
     GridCurrentField(Eigen::VectorXd x, Eigen::VectorXd y, Eigen::VectorXd t,
                      std::vector<Eigen::MatrixXd> u, std::vector<Eigen::MatrixXd> v,
                      OutOfDomain policy = OutOfDomain::Clamp);
+    /// Depth- and time-varying: z (nz, depth in m, positive down), t (nt); u, v hold nt * nz
+    /// snapshots of (ny, nx), snapshot k * nz + l at t[k] and z[l].
+    GridCurrentField(Eigen::VectorXd x, Eigen::VectorXd y, Eigen::VectorXd z, Eigen::VectorXd t,
+                     std::vector<Eigen::MatrixXd> u, std::vector<Eigen::MatrixXd> v,
+                     OutOfDomain policy = OutOfDomain::Clamp);
 
     using CurrentField::velocity;
     Velocity2 velocity(double x, double y, double z, double t) const override;
@@ -115,6 +125,7 @@ public:
 
     const Eigen::VectorXd& x() const { return x_; }
     const Eigen::VectorXd& y() const { return y_; }
+    const Eigen::VectorXd& z() const { return z_; }
     const Eigen::VectorXd& t() const { return t_; }
     const std::vector<Eigen::MatrixXd>& u() const { return u_; }
     const std::vector<Eigen::MatrixXd>& v() const { return v_; }
@@ -124,11 +135,11 @@ private:
     /// The OutOfDomain::Error exception, out of the lookup's hot path.
     [[noreturn, gnu::cold, gnu::noinline]] void throw_outside(double x, double y, double t) const;
 
-    Eigen::VectorXd x_, y_, t_;
+    Eigen::VectorXd x_, y_, z_, t_;
     std::vector<Eigen::MatrixXd> u_, v_;
     OutOfDomain policy_;
     double x_step_ = 0.0, y_step_ = 0.0;  ///< the spacing of an evenly spaced axis, 0 otherwise
-    std::vector<double> uv_;              ///< (t, y, x, {u, v}) contiguous: the lookup's layout
+    std::vector<double> uv_;              ///< (t, z, y, x, {u, v}) contiguous: the lookup's layout
 };
 
 }  // namespace auvplan
