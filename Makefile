@@ -10,7 +10,7 @@ VENV ?= .venv
 BUILD ?= build/cpp
 JOBS ?= $(shell nproc)
 DEB_PACKAGES := g++ libeigen3-dev libnlopt-cxx-dev libgtest-dev
-PY_TOOLS := numpy pytest hypothesis matplotlib "dask[distributed]" "scikit-build-core>=0.10" "pybind11>=2.12" cmake ninja
+PY_TOOLS := numpy pytest hypothesis matplotlib "dask[distributed]" xarray pyproj scipy netCDF4 "scikit-build-core>=0.10" "pybind11>=2.12" cmake ninja
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
 .PHONY: test deps venv cpp cpp-test sanitize python python-test bench reproduce clean

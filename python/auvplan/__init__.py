@@ -3,7 +3,7 @@
 Everything is SI (m, s, m/s, rad) unless a name says otherwise; arrays are numpy.
 """
 
-from . import units
+from . import currents, units
 from ._core import (
     AuvplanError,
     BSpline,
@@ -51,6 +51,7 @@ from ._core import (
     zermelo_cases,
     __version__,
 )
+from .frame import LocalFrame
 from .local_path import plan_local_path
 from .optimize import minimize
 from .route import check_route, plan_route
@@ -67,6 +68,7 @@ __all__ = [
     "LambVortexField",
     "LegRecord",
     "LinearShearField",
+    "LocalFrame",
     "LocalPath",
     "LocalPathLog",
     "LocalPathOptions",
@@ -94,6 +96,7 @@ __all__ = [
     "Vehicle",
     "ZermeloCase",
     "check_route",
+    "currents",
     "evaluate_path",
     "expected_edge_times",
     "minimize",
