@@ -220,6 +220,8 @@ def from_dataset(data: Any, *, u: Optional[str] = None, v: Optional[str] = None,
     ax = np.asarray(ds[hx].values, float) if hx in ds.variables else np.arange(uu.shape[-1], dtype=float)
     ay = np.asarray(ds[hy].values, float) if hy in ds.variables else np.arange(uu.shape[-2], dtype=float)
     if geographic:
+        if np.any(np.abs(ay) > 90.0):
+            raise ValueError(f"data: latitude {hy!r} has values beyond ±90 degrees")
         ax = _wrap_longitudes(ax)
     xk, yk = _order(ax, hx), _order(ay, hy)
     ax, ay = ax[xk], ay[yk]
@@ -265,7 +267,7 @@ def _target_axes(px: np.ndarray, py: np.ndarray, shape: Tuple[int, int], resolut
                                                 and resolution > 0):
             raise ValueError(f"resolution = {resolution!r}: must be a positive number of metres")
         nx, ny = int(math.ceil((x1 - x0) / resolution)) + 1, int(math.ceil((y1 - y0) / resolution)) + 1
-        if nx * ny > 25_000_000:
+        if nx * ny > 4_000_000:
             raise ValueError(f"resolution = {resolution}: a {ny} x {nx} grid is too large")
     return np.linspace(x0, x1, max(nx, 2)), np.linspace(y0, y1, max(ny, 2))
 

@@ -8,6 +8,7 @@ import dataclasses
 import math
 import os
 
+import numpy as np
 import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
@@ -76,3 +77,100 @@ def test_any_file(tmp_path_factory, data):
 def test_sizes_that_would_exhaust_the_machine_are_refused(text, name):
     with pytest.raises(ValueError, match=name):
         ap.Scenario.from_toml(text)
+
+
+# -- the current data loader ----------------------------------------------------------------------
+xr = pytest.importorskip("xarray")
+
+DIMS = ["time", "depth", "lat", "lon", "latitude", "longitude", "x", "y", "xi_u", "eta_u", "xi_v", "eta_v",
+        "s_rho", "band"]
+NAMES = ["uo", "vo", "u", "v", "water_u", "water_v", "temp"]
+numbers = st.floats(allow_nan=True, allow_infinity=True, width=32)
+
+
+@st.composite
+def datasets(draw):
+    sizes = {d: draw(st.integers(1, 4)) for d in DIMS}
+    variables = {}
+    for name in draw(st.lists(st.sampled_from(NAMES), min_size=1, max_size=4, unique=True)):
+        dims = draw(st.lists(st.sampled_from(DIMS), min_size=1, max_size=4, unique=True))
+        shape = tuple(sizes[d] for d in dims)
+        values = np.array(draw(st.lists(numbers, min_size=int(np.prod(shape)), max_size=int(np.prod(shape)))),
+                          dtype=np.float32).reshape(shape)
+        variables[name] = (dims, values)
+    coords = {}
+    for d in draw(st.lists(st.sampled_from(DIMS), max_size=6, unique=True)):
+        if any(d in dims for dims, _ in variables.values()):
+            coords[d] = (d, np.array(draw(st.lists(numbers, min_size=sizes[d], max_size=sizes[d])), float),
+                         draw(st.sampled_from([{}, {"units": "km"}, {"units": "degrees_east"}, {"positive": "up"},
+                                               {"units": "furlongs"}])))
+    for extra in draw(st.lists(st.sampled_from(["angle", "x_rho", "y_rho", "lon_rho", "lat_rho"]), max_size=3,
+                               unique=True)):
+        variables[extra] = (("eta_rho", "xi_rho"), np.full((3, 3), draw(numbers), np.float32))
+    try:
+        return xr.Dataset(variables, coords=coords)
+    except ValueError:  # xarray itself refuses some combinations (conflicting sizes): not our input
+        return xr.Dataset()
+
+
+@FUZZ
+@given(datasets(), st.sampled_from([None, (44.0, -4.0)]))
+def test_any_dataset(ds, origin):
+    try:
+        field = ap.currents.from_dataset(ds, origin=origin)
+    except ValueError as e:
+        assert str(e)
+        return
+    assert isinstance(field, ap.GridCurrentField)
+
+
+@FUZZ
+@given(st.binary(max_size=400), st.sampled_from([b"", b"CDF\x01", b"CDF\x02", b"\x89HDF\r\n\x1a\n"]))
+def test_any_data_file(tmp_path_factory, data, magic):
+    path = tmp_path_factory.mktemp("fuzz") / "data.nc"
+    path.write_bytes(magic + data)
+    try:
+        ap.currents.from_dataset(path)
+    except ValueError as e:
+        assert str(e)
+
+
+@st.composite
+def near_valid_datasets(draw):
+    """A velocity pair on a plausible grid, with anything wrong in the details: axes out of order or
+    repeated, NaN and infinite values, odd units, axes of one point."""
+    horizontal = draw(st.sampled_from([("lat", "lon"), ("latitude", "longitude"), ("y", "x")]))
+    lead = draw(st.lists(st.sampled_from(["time", "depth"]), max_size=2, unique=True))
+    dims = draw(st.permutations(list(lead) + list(horizontal)))
+    sizes = {d: draw(st.integers(1, 5)) for d in dims}
+    shape = tuple(sizes[d] for d in dims)
+    n = int(np.prod(shape))
+    values = lambda: np.array(draw(st.lists(st.one_of(st.floats(-3, 3), numbers), min_size=n, max_size=n)),
+                              np.float32).reshape(shape)
+    axis = lambda d: np.array(draw(st.one_of(
+        st.lists(st.floats(-400, 400), min_size=sizes[d], max_size=sizes[d]),
+        st.lists(numbers, min_size=sizes[d], max_size=sizes[d]),
+        st.just(list(np.linspace(-10.0, 10.0, sizes[d]))))), float)
+    coords = {}
+    for d in dims:
+        if d == "time" and draw(st.booleans()):
+            coords[d] = (d, np.datetime64("2024-01-01") + np.arange(sizes[d]) * np.timedelta64(
+                draw(st.integers(-3, 3)), "h"))
+        else:
+            coords[d] = (d, axis(d), draw(st.sampled_from([{}, {"units": "km"}, {"positive": "up"},
+                                                           {"units": "parsecs"}])))
+    ds = xr.Dataset({"uo": (dims, values()), "vo": (dims, values())}, coords=coords)
+    return ds
+
+
+@FUZZ
+@given(near_valid_datasets(), st.sampled_from([None, (44.0, -4.0), (89.9, 179.9)]),
+       st.sampled_from([None, 5000.0, 1e-3]))
+def test_any_plausible_grid(ds, origin, resolution):
+    try:
+        field = ap.currents.from_dataset(ds, origin=origin, resolution=resolution)
+    except ValueError as e:
+        assert str(e)
+        return
+    assert isinstance(field, ap.GridCurrentField)
+    assert np.all(np.diff(field.x) > 0) and np.all(np.diff(field.y) > 0)
