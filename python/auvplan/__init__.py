@@ -3,7 +3,7 @@
 Everything is SI (m, s, m/s, rad) unless a name says otherwise; arrays are numpy.
 """
 
-from . import currents, units
+from . import currents, export, units, waypoints
 from ._core import (
     AuvplanError,
     BSpline,
@@ -99,6 +99,7 @@ __all__ = [
     "currents",
     "evaluate_path",
     "expected_edge_times",
+    "export",
     "minimize",
     "nlopt_algorithms",
     "plan_local_path",
@@ -110,6 +111,7 @@ __all__ = [
     "straight_leg_time",
     "test_function_names",
     "units",
+    "waypoints",
     "zermelo_cases",
     "__version__",
 ]

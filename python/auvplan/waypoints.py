@@ -1,0 +1,212 @@
+"""Operating graphs from waypoint files: CSV or GeoJSON, in metres or in longitude/latitude.
+
+- CSV: a header naming ``x, y`` (metres) or ``lon, lat`` (degrees), optionally ``z`` / ``depth``
+  (m, positive down; default 0), ``score`` (default 1) and ``name`` (default the row number).
+- GeoJSON: Point features are the waypoints ([lon, lat] or [lon, lat, elevation]; elevation is
+  -depth unless a ``depth`` property says otherwise; ``name`` and ``score`` properties);
+  LineString features of two positions, when present, are the edges (each end matched to the
+  waypoint at that position, within 1 m).
+
+Edges: given (pairs of names or row numbers, or the GeoJSON lines), or else each waypoint joined to
+its ``k_nearest`` nearest and the pieces joined by their closest pairs until the graph is connected
+(as ``OperatingGraph.random`` does).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import json
+import math
+from pathlib import Path
+from typing import Any, Dict, List, Optional, Sequence, Tuple, Union
+
+import numpy as np
+
+from . import _core
+from .frame import LocalFrame
+
+
+@dataclasses.dataclass
+class Waypoints:
+    """An operating graph read from a file, with its waypoints' names and the frame used (None
+    for a file in metres)."""
+
+    graph: "_core.OperatingGraph"
+    names: List[str]
+    frame: Optional[LocalFrame]
+
+    def index(self, name: Union[str, int]) -> int:
+        """The node of a waypoint by name (or an index given as an int or its string)."""
+        if isinstance(name, (int, np.integer)) and not isinstance(name, bool):
+            if 0 <= int(name) < len(self.names):
+                return int(name)
+        elif str(name) in self.names:
+            return self.names.index(str(name))
+        raise ValueError(f"waypoint = {name!r}: no such waypoint; known: {self.names[:10]}"
+                         f"{' ...' if len(self.names) > 10 else ''}")
+
+
+def _join_nearest(xy: np.ndarray, k: int) -> List[Tuple[int, int]]:
+    n = len(xy)
+    d = np.hypot(xy[:, None, 0] - xy[None, :, 0], xy[:, None, 1] - xy[None, :, 1])
+    np.fill_diagonal(d, np.inf)
+    edges = set()
+    for i in range(n):
+        for j in np.argsort(d[i], kind="stable")[:min(k, n - 1)]:
+            edges.add((min(i, int(j)), max(i, int(j))))
+    parent = list(range(n))
+
+    def root(a: int) -> int:
+        while parent[a] != a:
+            parent[a] = parent[parent[a]]
+            a = parent[a]
+        return a
+
+    for a, b in edges:
+        parent[root(a)] = root(b)
+    while len({root(i) for i in range(n)}) > 1:  # join the closest pair across two pieces
+        comp = np.array([root(i) for i in range(n)])
+        across = np.where(comp[:, None] != comp[None, :], d, np.inf)
+        a, b = np.unravel_index(np.argmin(across), across.shape)
+        edges.add((min(int(a), int(b)), max(int(a), int(b))))
+        parent[root(int(a))] = root(int(b))
+    return sorted(edges)
+
+
+def _build(xy: np.ndarray, depth: np.ndarray, scores: np.ndarray, names: List[str],
+           edges: Optional[Sequence[Tuple[Any, Any]]], k_nearest: int, frame: Optional[LocalFrame],
+           source: str) -> Waypoints:
+    n = len(xy)
+    if n < 2:
+        raise ValueError(f"{source}: {n} waypoint(s); at least 2 are needed")
+    if len(set(names)) != n:
+        raise ValueError(f"{source}: waypoint names repeat")
+    for label, a in (("position", xy), ("depth", depth), ("score", scores)):
+        if not np.all(np.isfinite(a)):
+            raise ValueError(f"{source}: a waypoint's {label} is not a finite number")
+    if isinstance(k_nearest, bool) or not isinstance(k_nearest, int) or k_nearest < 1:
+        raise ValueError(f"k_nearest = {k_nearest!r}: must be a positive integer")
+    wp = Waypoints(None, names, frame)  # type: ignore[arg-type]
+    if edges is None:
+        pairs = _join_nearest(xy, k_nearest)
+    else:
+        pairs = []
+        for k, e in enumerate(edges):
+            if not isinstance(e, (tuple, list)) or len(e) != 2:
+                raise ValueError(f"edges[{k}] = {e!r}: must be a pair of waypoints")
+            pairs.append((wp.index(e[0]), wp.index(e[1])))
+    positions = np.column_stack([xy, depth])
+    wp.graph = _core.OperatingGraph(positions, np.asarray(pairs, dtype=np.int64).reshape(-1, 2), scores)
+    return wp
+
+
+def _frame(origin: Optional[Tuple[float, float]], lon: np.ndarray, lat: np.ndarray) -> LocalFrame:
+    if origin is not None:
+        if not isinstance(origin, (tuple, list)) or len(origin) != 2:
+            raise ValueError(f"origin = {origin!r}: must be (lat, lon) in degrees")
+        return LocalFrame(float(origin[0]), float(origin[1]))
+    return LocalFrame(0.5 * (lat.min() + lat.max()), 0.5 * (lon.min() + lon.max()))
+
+
+def _numbers(values: List[Any], label: str, source: str) -> np.ndarray:
+    try:
+        return np.array([float(v) for v in values], float)
+    except (TypeError, ValueError):
+        raise ValueError(f"{source}: column {label!r} holds a value that is not a number") from None
+
+
+def from_csv(path: Union[str, Path], *, origin: Optional[Tuple[float, float]] = None, k_nearest: int = 4,
+             edges: Optional[Sequence[Tuple[Any, Any]]] = None) -> Waypoints:
+    """Waypoints from a CSV file (see the module's description); origin (lat, lon) for lon/lat files
+    (default their centre)."""
+    import csv
+
+    p = Path(path)
+    source = f"waypoints = {str(path)!r}"
+    if not p.is_file():
+        raise ValueError(f"{source}: no such file")
+    try:
+        with p.open(newline="", encoding="utf-8") as f:
+            rows = list(csv.DictReader(f))
+    except (UnicodeDecodeError, csv.Error) as e:
+        raise ValueError(f"{source}: not a CSV text file ({e})") from None
+    if not rows:
+        raise ValueError(f"{source}: no waypoints (a header and one row per waypoint are needed)")
+    columns = {c.strip().lower(): c for c in rows[0].keys() if c is not None}
+    col = lambda name: [r[columns[name]] for r in rows]
+    frame = None
+    if "x" in columns and "y" in columns:
+        xy = np.column_stack([_numbers(col("x"), "x", source), _numbers(col("y"), "y", source)])
+    elif "lon" in columns and "lat" in columns:
+        lon, lat = _numbers(col("lon"), "lon", source), _numbers(col("lat"), "lat", source)
+        if not (np.all(np.abs(lat) <= 90) and np.all(np.abs(lon) <= 360)):
+            raise ValueError(f"{source}: lat must lie within ±90 and lon within ±360 degrees")
+        frame = _frame(origin, lon, lat)
+        xy = np.column_stack(frame.to_xy(lon, lat))
+    else:
+        raise ValueError(f"{source}: needs columns x, y (metres) or lon, lat (degrees); has {list(columns)}")
+    zname = "depth" if "depth" in columns else ("z" if "z" in columns else None)
+    depth = _numbers(col(zname), zname, source) if zname else np.zeros(len(rows))
+    scores = _numbers(col("score"), "score", source) if "score" in columns else np.ones(len(rows))
+    names = [r[columns["name"]].strip() for r in rows] if "name" in columns else [str(k) for k in range(len(rows))]
+    return _build(xy, depth, scores, names, edges, k_nearest, frame, source)
+
+
+def from_geojson(path_or_data: Union[str, Path, Dict[str, Any]], *, origin: Optional[Tuple[float, float]] = None,
+                 k_nearest: int = 4) -> Waypoints:
+    """Waypoints (and edges, when it has LineStrings) from a GeoJSON FeatureCollection."""
+    source = "waypoints"
+    if isinstance(path_or_data, (str, Path)):
+        p = Path(path_or_data)
+        source = f"waypoints = {str(path_or_data)!r}"
+        if not p.is_file():
+            raise ValueError(f"{source}: no such file")
+        try:
+            data = json.loads(p.read_text(encoding="utf-8"))
+        except (UnicodeDecodeError, json.JSONDecodeError) as e:
+            raise ValueError(f"{source}: not JSON ({e})") from None
+    else:
+        data = path_or_data
+    if not isinstance(data, dict) or data.get("type") != "FeatureCollection" or not isinstance(data.get("features"), list):
+        raise ValueError(f"{source}: must be a GeoJSON FeatureCollection")
+    points, lines = [], []
+    for k, feature in enumerate(data["features"]):
+        geometry = feature.get("geometry") if isinstance(feature, dict) else None
+        if not isinstance(geometry, dict):
+            raise ValueError(f"{source}: features[{k}] has no geometry")
+        coords = geometry.get("coordinates")
+        kind = geometry.get("type")
+        ok = lambda c: isinstance(c, list) and len(c) in (2, 3) and all(
+            isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v) for v in c)
+        if kind == "Point":
+            if not ok(coords):
+                raise ValueError(f"{source}: features[{k}] has bad coordinates {coords!r}")
+            points.append((coords, feature.get("properties") or {}))
+        elif kind == "LineString":
+            if not (isinstance(coords, list) and len(coords) == 2 and all(ok(c) for c in coords)):
+                raise ValueError(f"{source}: features[{k}]: an edge is a LineString of two positions")
+            lines.append(coords)
+    if not points:
+        raise ValueError(f"{source}: no Point features (waypoints)")
+    lon = np.array([c[0] for c, _ in points], float)
+    lat = np.array([c[1] for c, _ in points], float)
+    if not (np.all(np.abs(lat) <= 90) and np.all(np.abs(lon) <= 360)):
+        raise ValueError(f"{source}: lat must lie within ±90 and lon within ±360 degrees")
+    frame = _frame(origin, lon, lat)
+    xy = np.column_stack(frame.to_xy(lon, lat))
+    depth = np.array([float(p.get("depth", -c[2] if len(c) == 3 else 0.0)) for c, p in points])
+    scores = np.array([float(p.get("score", 1.0)) for _, p in points])
+    names = [str(p.get("name", k)) for k, (_, p) in enumerate(points)]
+    edges = None
+    if lines:
+        edges = []
+        for k, (a, b) in enumerate(lines):
+            ends = []
+            for c in (a, b):
+                x, y = frame.to_xy(c[0], c[1])
+                d = np.hypot(xy[:, 0] - x, xy[:, 1] - y)
+                if d.min() > 1.0:
+                    raise ValueError(f"{source}: edge {k} ends at {c} where there is no waypoint")
+                ends.append(int(np.argmin(d)))
+            edges.append(tuple(ends))
+    return _build(xy, depth, scores, names, edges, k_nearest, frame, source)
