@@ -21,11 +21,13 @@ def _parser() -> argparse.ArgumentParser:
     sub.add_parser("solvers", help="list the solver names accepted by every planner", description="List solver names.")
     m = sub.add_parser("mission", help="plan and fly one mission; a table of legs and a JSON report",
                        description="Plan and fly one mission (the paper's scenario unless a TOML file is given): "
-                                   "print a table of its legs, write report.json to --out.")
+                                   "print a table of its legs, write report.json and legs.csv (and mission.geojson for geographic "
+                                   "data) to --out.")
     m.add_argument("scenario", nargs="?", type=Path, help="a scenario TOML file (default: Scenario.paper(--seed))")
     m.add_argument("--seed", type=int, default=0, help="the scenario seed for the paper's set-up and the planners' seed")
-    m.add_argument("--out", type=Path, help="folder for report.json (created; an existing report is not overwritten)")
-    m.add_argument("--force", action="store_true", help="overwrite an existing report.json in --out")
+    m.add_argument("--out", type=Path, help="folder for report.json, legs.csv and mission.geojson (created; existing files are not "
+                   "overwritten)")
+    m.add_argument("--force", action="store_true", help="overwrite existing files in --out")
     r = sub.add_parser("reproduce", help="the paper's experiment: seeded missions, summary and figures",
                        description="Fly --missions missions of the paper's scenario (seeds --seed, --seed + 1, ...) "
                                    "and write summary.json, missions.csv, report.md and Figs. 2-7 into --out.")
@@ -81,6 +83,7 @@ def _reproduce(args: argparse.Namespace) -> int:
 
 
 def _mission(args: argparse.Namespace) -> int:
+    from . import export
     from .report import legs_table, report_to_dict
     from .scenario import Scenario, run_mission
 
@@ -90,12 +93,15 @@ def _mission(args: argparse.Namespace) -> int:
     target = None
     if args.out is not None:
         target = args.out / "report.json"
-        if target.exists() and not args.force:
-            print(f"auvplan mission: {target} exists; choose another --out or pass --force", file=sys.stderr)
+        existing = [args.out / f for f in ("report.json", "legs.csv", "mission.geojson") if (args.out / f).exists()]
+        if existing and not args.force:
+            print(f"auvplan mission: {existing[0]} exists; choose another --out or pass --force", file=sys.stderr)
             return 2
     try:
         scenario = Scenario.load(args.scenario) if args.scenario is not None else Scenario.paper(args.seed)
         report = run_mission(scenario, seed=args.seed)
+        frame = scenario.frame()
+        graph = scenario.graph() if frame is not None and target is not None else None
     except ValueError as e:
         print(f"auvplan mission: {e}", file=sys.stderr)
         return 2
@@ -104,7 +110,12 @@ def _mission(args: argparse.Namespace) -> int:
     if target is not None:
         args.out.mkdir(parents=True, exist_ok=True)
         target.write_text(json.dumps(data, indent=2) + "\n")
-        print(f"report: {target}")
+        export.legs_to_csv(report, path=args.out / "legs.csv", overwrite=True)
+        written = [target, args.out / "legs.csv"]
+        if frame is not None:  # geographic data: the mission for GIS tools too
+            export.report_to_geojson(graph, report, frame, path=args.out / "mission.geojson", overwrite=True)
+            written.append(args.out / "mission.geojson")
+        print("written: " + ", ".join(map(str, written)))
     else:
         print(json.dumps({k: v for k, v in data.items() if k not in ("legs", "reroutes")}, indent=2))
     return 0 if report.status != "infeasible_start" else 1

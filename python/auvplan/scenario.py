@@ -25,6 +25,19 @@ else:  # pragma: no cover - older Pythons
     import tomli as tomllib
 
 
+def _toml_string(text: str) -> str:
+    """A TOML basic string: quotes and backslashes escaped, control characters as \\uXXXX."""
+    out = []
+    for ch in text:
+        if ch in '"\\':
+            out.append("\\" + ch)
+        elif ord(ch) < 0x20 or ord(ch) == 0x7F:
+            out.append(f"\\u{ord(ch):04X}")
+        else:
+            out.append(ch)
+    return '"' + "".join(out) + '"'
+
+
 @dataclasses.dataclass
 class Scenario:
     """A mission set-up; every field is a plain number or string so that it round-trips through TOML."""
@@ -47,6 +60,16 @@ class Scenario:
     #: 0: the planners see the truth, as in the paper.
     forecast_error: float = 0.0
     policy: str = "paper"
+    #: Real data instead of the synthetic set-up (paths relative to the TOML file): waypoints (CSV or
+    #: GeoJSON, see auvplan.waypoints) replace the random graph; currents (NetCDF, see
+    #: auvplan.currents) replace the vortices as the truth and the forecast. origin "lat, lon" of the
+    #: local frame (default the waypoints' centre, else the data's); start and target waypoint names
+    #: (default the waypoints nearest the south-west and north-east corners).
+    waypoints: str = ""
+    currents: str = ""
+    origin: str = ""
+    start: str = ""
+    target: str = ""
 
     @staticmethod
     def paper(seed: int = 0) -> "Scenario":
@@ -78,6 +101,66 @@ class Scenario:
         if self.policy not in ("paper", "reserve"):
             raise ValueError(f"policy = {self.policy!r}: must be 'paper' or 'reserve'")
         _options.seed_value(self.seed)
+        for name in ("waypoints", "currents", "origin", "start", "target"):
+            if not isinstance(getattr(self, name), str):
+                raise ValueError(f"{name} = {getattr(self, name)!r}: must be a string")
+        if self.origin:
+            self._origin()
+        if (self.start or self.target) and not self.waypoints:
+            raise ValueError("start / target name waypoints: set waypoints too")
+        if self.currents and self.forecast_error:
+            raise ValueError(f"forecast_error = {self.forecast_error}: the forecast-error model perturbs the "
+                             "synthetic vortices; with a currents file the forecast is the data (set it to 0)")
+
+    # -- files -------------------------------------------------------------------------------------
+    def _path(self, name: str) -> Path:
+        p = Path(getattr(self, name))
+        base = getattr(self, "_base", None)
+        return p if p.is_absolute() or base is None else base / p
+
+    def _origin(self) -> Optional[tuple]:
+        if not self.origin:
+            return None
+        try:
+            lat, lon = (float(v) for v in self.origin.split(","))
+        except ValueError:
+            raise ValueError(f"origin = {self.origin!r}: must be \"lat, lon\" in degrees") from None
+        from .frame import LocalFrame
+
+        LocalFrame(lat, lon)  # checks the ranges
+        return lat, lon
+
+    def _waypoints(self):
+        from . import waypoints
+
+        path = self._path("waypoints")
+        try:
+            if path.suffix.lower() in (".geojson", ".json"):
+                return waypoints.from_geojson(path, origin=self._origin(), k_nearest=self.k_nearest)
+            return waypoints.from_csv(path, origin=self._origin(), k_nearest=self.k_nearest)
+        except ValueError as e:
+            raise ValueError(f"scenario.waypoints: {e}") from None
+
+    def frame(self):
+        """The local frame of the scenario's geographic data (None for the synthetic set-up or
+        data in metres)."""
+        self.validate()
+        if self.origin:
+            from .frame import LocalFrame
+
+            return LocalFrame(*self._origin())
+        if self.waypoints:
+            return self._waypoints().frame
+        return None
+
+    def _data_field(self) -> "_core.GridCurrentField":
+        from . import currents
+
+        frame = self.frame()
+        try:
+            return currents.from_dataset(self._path("currents"), origin=(frame.lat, frame.lon) if frame else None)
+        except ValueError as e:
+            raise ValueError(f"scenario.currents: {e}") from None
 
     def vehicle(self) -> "_core.Vehicle":
         p = _core.Vehicle.paper()
@@ -86,6 +169,8 @@ class Scenario:
 
     def graph(self) -> "_core.OperatingGraph":
         self.validate()
+        if self.waypoints:
+            return self._waypoints().graph
         return _core.OperatingGraph.random(self.n_nodes, (self.extent_x, self.extent_y, self.extent_z), self.seed,
                                            k_nearest=self.k_nearest)
 
@@ -103,14 +188,19 @@ class Scenario:
         return _core.GridCurrentField(x, y, uv[:, 0].reshape(gx.shape), uv[:, 1].reshape(gx.shape))
 
     def truth_field(self) -> "_core.GridCurrentField":
-        """The current the vehicle meets, sampled on the grid (the paper's sampling)."""
+        """The current the vehicle meets: the currents file, or the vortices sampled on the grid
+        (the paper's sampling)."""
         self.validate()
+        if self.currents:
+            return self._data_field()
         return self._sampled(self._vortices())
 
     def forecast_field(self, seed: Optional[int] = None) -> "_core.GridCurrentField":
         """The current the planners see: the truth, or with forecast_error > 0 the truth's vortices
         perturbed (seeded by `seed`, default the scenario's)."""
         self.validate()
+        if self.currents:
+            return self._data_field()
         truth = self._vortices()
         if self.forecast_error == 0.0:
             return self._sampled(truth)
@@ -122,8 +212,28 @@ class Scenario:
         return self._sampled(_core.LambVortexField(centers, radii, circulations))
 
     def endpoints(self, graph: "_core.OperatingGraph") -> tuple:
-        """Start: the node nearest the south-west corner; target: the one nearest the north-east."""
+        """Start and target: the named waypoints, or the node nearest the south-west corner of the
+        graph's extent and the one nearest the north-east."""
+        if self.start or self.target:
+            wp = self._waypoints()
+            try:
+                start = wp.index(self.start) if self.start else None
+                target = wp.index(self.target) if self.target else None
+            except ValueError as e:
+                raise ValueError(f"scenario.start / target: {e}") from None
+            if start is not None and target is not None:
+                return start, target
+            s, t = self._corners(graph)
+            return (s if start is None else start), (t if target is None else target)
+        return self._corners(graph)
+
+    def _corners(self, graph: "_core.OperatingGraph") -> tuple:
         p = graph.positions[:, :2]
+        if self.waypoints:  # the corners of the waypoints' own extent
+            lo, hi = p.min(axis=0), p.max(axis=0)
+            start = int(np.argmin(np.hypot(p[:, 0] - lo[0], p[:, 1] - lo[1])))
+            target = int(np.argmin(np.hypot(p[:, 0] - hi[0], p[:, 1] - hi[1])))
+            return start, target
         start = int(np.argmin(np.hypot(p[:, 0], p[:, 1])))
         target = int(np.argmin(np.hypot(p[:, 0] - self.extent_x, p[:, 1] - self.extent_y)))
         return start, target
@@ -133,7 +243,7 @@ class Scenario:
         lines = ["# auvplan scenario", "[scenario]"]
         for f in dataclasses.fields(self):
             value = getattr(self, f.name)
-            lines.append(f'{f.name} = "{value}"' if isinstance(value, str) else f"{f.name} = {value!r}")
+            lines.append(f"{f.name} = {_toml_string(value)}" if isinstance(value, str) else f"{f.name} = {value!r}")
         return "\n".join(lines) + "\n"
 
     def save(self, path: Union[str, Path]) -> None:
@@ -172,7 +282,9 @@ class Scenario:
             text = p.read_text(encoding="utf-8")
         except UnicodeDecodeError as e:
             raise ValueError(f"scenario = {str(path)!r}: not UTF-8 text (byte {e.start})") from None
-        return Scenario.from_toml(text)
+        s = Scenario.from_toml(text)
+        s._base = p.resolve().parent  # files named in it are relative to it
+        return s
 
 
 def run_mission(scenario: Scenario, seed: int = 0, **options: Any) -> "_core.MissionReport":

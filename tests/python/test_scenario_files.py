@@ -1,0 +1,81 @@
+"""A scenario on real data: waypoints and currents files named in the TOML, flown from the CLI."""
+
+import json
+
+import pytest
+
+pytest.importorskip("xarray")
+
+import auvplan as ap  # noqa: E402
+from auvplan.cli import main  # noqa: E402
+from test_currents import copernicus  # noqa: E402
+
+WAYPOINTS = """name,lat,lon,depth,score
+A,43.80,-4.30,10,1
+B,43.90,-4.20,10,1
+C,43.85,-4.05,10,2
+D,44.05,-3.95,10,1
+E,44.15,-3.85,10,1
+F,44.25,-3.70,10,1
+"""
+
+
+@pytest.fixture
+def scenario_dir(tmp_path):
+    copernicus(tmp_path)  # writes cmems.nc
+    (tmp_path / "wp.csv").write_text(WAYPOINTS)
+    (tmp_path / "mission.toml").write_text(
+        '[scenario]\nwaypoints = "wp.csv"\ncurrents = "cmems.nc"\norigin = "44.0, -4.0"\nstart = "A"\n'
+        'target = "F"\nbattery_time = 43200.0\nk_nearest = 3\n')
+    return tmp_path
+
+
+def test_a_scenario_on_files_flies(scenario_dir):
+    s = ap.Scenario.load(scenario_dir / "mission.toml")
+    graph = s.graph()
+    assert graph.n_nodes == 6 and graph.is_connected()
+    assert s.endpoints(graph) == (0, 5)
+    assert s.frame().lat == 44.0 and s.frame().lon == -4.0
+    field = s.truth_field()
+    assert isinstance(field, ap.GridCurrentField) and len(field.z) == 3
+    report = ap.run_mission(s, seed=1, path_iterations=15)
+    assert report.status == "completed", report.message
+    assert report.visited[0] == 0 and report.visited[-1] == 5
+    assert ap.Scenario.from_toml(s.to_toml()) == s
+
+
+def test_the_cli_writes_geojson_for_geographic_scenarios(scenario_dir, capsys):
+    out = scenario_dir / "out"
+    assert main(["mission", str(scenario_dir / "mission.toml"), "--out", str(out)]) == 0
+    report = json.loads((out / "report.json").read_text())
+    geo = json.loads((out / "mission.geojson").read_text())
+    assert geo["properties"]["status"] == report["status"] == "completed"
+    lon = [c[0] for f in geo["features"] if f["properties"]["kind"] == "leg" for c in f["geometry"]["coordinates"]]
+    assert -4.4 < min(lon) and max(lon) < -3.6
+    assert (out / "legs.csv").read_text().startswith("index,from,to")
+    assert main(["mission", str(scenario_dir / "mission.toml"), "--out", str(out)]) == 2  # no silent overwrite
+    assert "exists" in capsys.readouterr().err
+
+
+@pytest.mark.parametrize("line, match", [
+    ('waypoints = "nowhere.csv"', "no such file"),
+    ('currents = "nowhere.nc"', "no such file"),
+    ('origin = "north"', "origin"),
+    ('origin = "95, 0"', "latitude"),
+    ('start = "Z"', "no such waypoint"),
+])
+def test_bad_file_settings(scenario_dir, line, match):
+    text = (scenario_dir / "mission.toml").read_text()
+    key = line.split(" =")[0]
+    text = "\n".join(line if ln.startswith(key + " =") else ln for ln in text.splitlines()) + "\n"
+    (scenario_dir / "bad.toml").write_text(text)
+    with pytest.raises(ValueError, match=match):
+        s = ap.Scenario.load(scenario_dir / "bad.toml")
+        ap.run_mission(s, path_iterations=5)
+
+
+def test_a_currents_file_excludes_the_vortex_forecast_error(scenario_dir):
+    with pytest.raises(ValueError, match="forecast_error"):
+        ap.Scenario.from_toml('[scenario]\ncurrents = "x.nc"\nforecast_error = 0.1\n')
+    with pytest.raises(ValueError, match="waypoints"):
+        ap.Scenario.from_toml('[scenario]\nstart = "A"\n')
