@@ -159,7 +159,7 @@ def _wrap_longitudes(lon: np.ndarray) -> np.ndarray:
 def from_dataset(data: Any, *, u: Optional[str] = None, v: Optional[str] = None,
                  origin: Optional[Tuple[float, float]] = None, resolution: Optional[float] = None,
                  time_origin: Any = None, depths: Optional[Sequence[float]] = None,
-                 s_level: int = -1, out_of_domain: str = "clamp") -> "_core.GridCurrentField":
+                 s_level: Optional[int] = None, out_of_domain: str = "clamp") -> "_core.GridCurrentField":
     """The current field of a dataset (see the module's description).
 
     u, v: the velocity variables' names (found when omitted). origin: (lat, lon) of the local frame
@@ -167,8 +167,10 @@ def from_dataset(data: Any, *, u: Optional[str] = None, v: Optional[str] = None,
     resolution: the resampled grid's spacing in metres (default: the data's own; for ROMS the
     smaller of its ξ and η spacings).
     time_origin: mission time 0 (a date, or a number in the data's time unit; default the first
-    time). depths: for ROMS, not used yet (its s-levels are terrain-following: ``s_level`` picks one,
-    default the top). out_of_domain: "clamp" | "zero" | "error" outside the data (x, y, t).
+    time). ROMS s-levels (terrain-following) become the field's depths: each column's levels from
+    h, hc, Cs_r, zeta and Vtransform, interpolated linearly to ``depths`` (default: standard depths
+    down to the deepest bottom; NaN below a column's bottom); ``s_level`` takes one level instead
+    (-1 the top). out_of_domain: "clamp" | "zero" | "error" outside the data (x, y, t).
     """
     ds = _open(data)
     u_name = _find(ds, EAST_STANDARD_NAMES, EAST_NAMES, u, "u")
@@ -177,7 +179,7 @@ def from_dataset(data: Any, *, u: Optional[str] = None, v: Optional[str] = None,
         raise ValueError(f"u = v = {u_name!r}: the two velocity components must be different variables")
     uvar, vvar = ds[u_name], ds[v_name]
     if any(d.startswith(("xi_", "eta_")) for d in uvar.dims):
-        return _from_roms(ds, uvar, vvar, origin, resolution, time_origin, s_level, out_of_domain)
+        return _from_roms(ds, uvar, vvar, origin, resolution, time_origin, depths, s_level, out_of_domain)
     if uvar.dims != vvar.dims:
         raise ValueError(f"data: {u_name!r} has dimensions {uvar.dims} but {v_name!r} has {vvar.dims}; "
                          "they must share a grid")
@@ -299,7 +301,7 @@ def _resample_geographic(lon, lat, uu, vv, origin, resolution):
     return x, y, fu, fv
 
 
-def _from_roms(ds, uvar, vvar, origin, resolution, time_origin, s_level, out_of_domain):
+def _from_roms(ds, uvar, vvar, origin, resolution, time_origin, depths, s_level, out_of_domain):
     """ROMS: C-grid velocities averaged to interior ρ-points, rotated by `angle` to east/north,
     resampled from the (curvilinear) ρ-point positions onto a regular grid."""
     from scipy.interpolate import LinearNDInterpolator
@@ -308,21 +310,28 @@ def _from_roms(ds, uvar, vvar, origin, resolution, time_origin, s_level, out_of_
         if tuple(dims) != want:
             raise ValueError(f"data: a ROMS velocity must end in dimensions {want}, got {tuple(dims)}")
     lead_dims = list(uvar.dims[:-2])
-    t = None
+    t, s_dim, t_dim = None, None, None
     for d in list(lead_dims):
         if d.startswith("s_"):
             n = uvar.sizes[d]
-            if not -n <= s_level < n:
-                raise ValueError(f"s_level = {s_level}: the data have {n} s-levels")
-            uvar, vvar = uvar.isel({d: s_level}), vvar.isel({d: s_level})
-            lead_dims.remove(d)
+            if s_level is not None:
+                if isinstance(s_level, bool) or not isinstance(s_level, int) or not -n <= s_level < n:
+                    raise ValueError(f"s_level = {s_level!r}: the data have {n} s-levels (0 .. {n - 1}, -1 the top)")
+                uvar, vvar = uvar.isel({d: s_level}), vvar.isel({d: s_level})
+                lead_dims.remove(d)
+            else:
+                s_dim = d
         elif _kind(ds, d) == "time":
             t = _seconds(np.asarray(ds[d].values), time_origin, d)
+            t_dim = d
         elif uvar.sizes[d] == 1:
             uvar, vvar = uvar.isel({d: 0}), vvar.isel({d: 0})
             lead_dims.remove(d)
         else:
             raise ValueError(f"data: ROMS dimension {d!r} (size {uvar.sizes[d]}) is not time or an s-level")
+    order = [d for d in (t_dim, s_dim) if d is not None]
+    uvar = uvar.transpose(*order, "eta_u", "xi_u")
+    vvar = vvar.transpose(*order, "eta_v", "xi_v")
     u = np.asarray(uvar.values, float)
     v = np.asarray(vvar.values, float)
     # Interior ρ-points: u between its two neighbours in ξ, v in η.
@@ -352,6 +361,11 @@ def _from_roms(ds, uvar, vvar, origin, resolution, time_origin, s_level, out_of_
         fv = ue * east[..., 1] + vn * north[..., 1]
     else:
         raise ValueError("data: a ROMS grid needs x_rho/y_rho (metres) or lon_rho/lat_rho")
+    z = None
+    if s_dim is not None:  # terrain-following s-levels into fixed depths
+        level_depths = _roms_depths(ds, s_dim, t_dim)  # (t?, s, eta, xi) at the interior ρ-points
+        z = _depth_levels(depths, level_depths)
+        fu, fv = (_to_depths(a, level_depths, z, axis=1 if t_dim else 0) for a in (fu, fv))
     if resolution is None:  # about the data's own spacing: the smaller of the ξ and η steps
         resolution = float(min(np.nanmedian(np.hypot(np.diff(px, axis=1), np.diff(py, axis=1))),
                                np.nanmedian(np.hypot(np.diff(px, axis=0), np.diff(py, axis=0)))))
@@ -368,7 +382,73 @@ def _from_roms(ds, uvar, vvar, origin, resolution, time_origin, s_level, out_of_
     if t is not None:
         tk = _order(t, "time")
         t, gu, gv = t[tk], gu[tk], gv[tk]
-    return _field(x, y, gu, gv, t, None, out_of_domain)
+    return _field(x, y, gu, gv, t, z, out_of_domain)
+
+
+#: Depths (m) a ROMS field is interpolated to by default, down to its deepest bottom.
+STANDARD_DEPTHS = (0, 2, 5, 10, 15, 20, 30, 40, 50, 75, 100, 125, 150, 200, 250, 300, 400, 500, 600, 750, 1000,
+                   1250, 1500, 2000, 2500, 3000, 4000, 5000, 6000)
+
+
+def _roms_depths(ds, s_dim: str, t_dim: Optional[str]) -> np.ndarray:
+    """Depths (m, positive down) of the s-levels at the interior ρ-points, (t?, s, eta, xi), from
+    h, hc, Cs_r, the s coordinate, zeta (0 when absent) and Vtransform (1 or 2)."""
+    missing = [n for n in ("h", "hc", "Cs_r", "Vtransform") if n not in ds.variables]
+    if s_dim not in ds.variables:
+        missing.append(s_dim)
+    if missing:
+        raise ValueError(f"data: ROMS s-levels need {missing} to become depths; or pick one level with s_level=")
+    h = np.asarray(ds["h"].values, float)[1:-1, 1:-1]
+    hc = float(ds["hc"].values)
+    cs = np.asarray(ds["Cs_r"].values, float)[:, None, None]
+    sc = np.asarray(ds[s_dim].values, float)[:, None, None]
+    zeta = np.asarray(ds["zeta"].values, float)[..., 1:-1, 1:-1] if "zeta" in ds.variables else np.zeros(h.shape)
+    if t_dim is not None and zeta.ndim == 2:
+        zeta = np.broadcast_to(zeta, (ds.sizes[t_dim],) + zeta.shape)
+    zeta = zeta[..., None, :, :]  # (t?, 1, eta, xi)
+    vt = int(ds["Vtransform"].values)
+    if vt == 2:
+        stretch = (hc * sc + h * cs) / (hc + h)
+        z = zeta + (zeta + h) * stretch
+    elif vt == 1:
+        stretch = hc * sc + (h - hc) * cs
+        z = stretch + zeta * (1.0 + stretch / h)
+    else:
+        raise ValueError(f"data: ROMS Vtransform = {vt}: 1 or 2 expected")
+    return -z
+
+
+def _depth_levels(depths: Optional[Sequence[float]], level_depths: np.ndarray) -> np.ndarray:
+    if depths is None:
+        bottom = float(np.nanmax(level_depths))
+        z = np.array([d for d in STANDARD_DEPTHS if d < bottom] + [bottom], float)
+    else:
+        z = np.asarray(depths, float).ravel()
+        if z.size == 0 or not np.all(np.isfinite(z)) or np.any(np.diff(z) <= 0):
+            raise ValueError(f"depths = {depths!r}: must be finite and strictly increasing")
+    return z
+
+
+def _to_depths(values: np.ndarray, level_depths: np.ndarray, z: np.ndarray, axis: int) -> np.ndarray:
+    """Profiles on s-levels (along `axis`) interpolated linearly to the depths z: the top level's
+    value above it, NaN below the bottom (the sea floor)."""
+    val = np.moveaxis(values, axis, -1)
+    dep = np.moveaxis(np.broadcast_to(level_depths, values.shape), axis, -1)
+    order = np.argsort(dep, axis=-1)
+    dep, val = np.take_along_axis(dep, order, -1), np.take_along_axis(val, order, -1)
+    n = dep.shape[-1]
+    out = []
+    for depth in z:
+        k = np.sum(dep < depth, axis=-1, keepdims=True)
+        lo, hi = np.clip(k - 1, 0, n - 1), np.clip(k, 0, n - 1)
+        d0, d1 = np.take_along_axis(dep, lo, -1), np.take_along_axis(dep, hi, -1)
+        v0, v1 = np.take_along_axis(val, lo, -1), np.take_along_axis(val, hi, -1)
+        w = np.where(d1 > d0, (depth - d0) / np.where(d1 > d0, d1 - d0, 1.0), 0.0)
+        level = v0 + w * (v1 - v0)
+        level = np.where(k == 0, val[..., :1], level)      # above the top level
+        level = np.where(k == n, np.nan, level)            # below the bottom
+        out.append(level[..., 0])
+    return np.moveaxis(np.stack(out, axis=-1), -1, axis)
 
 
 def from_points(table: Union[str, Path, np.ndarray], *, resolution: float,

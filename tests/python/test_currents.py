@@ -259,3 +259,58 @@ def test_a_mission_on_copernicus_style_data(tmp_path):
 def test_bad_data_gets_a_clear_error(tmp_path, make, match):
     with pytest.raises(ValueError, match=match):
         make(tmp_path)
+
+
+@pytest.mark.parametrize("vtransform", [1, 2])
+def test_roms_s_levels_become_depths(tmp_path, vtransform):
+    # A sloping bottom (h = 40 m + 0.01 x) and stretched s-levels (Vtransform 2): the current changes
+    # by 0.002 m/s per metre of depth, so reading it at a depth must give that depth's value.
+    nxi, neta, hstep, ns = 12, 8, 500.0, 12
+    xi, eta = np.meshgrid(np.arange(nxi) * hstep, np.arange(neta) * hstep)
+    h_rho = 40.0 + 0.01 * xi
+    s_rho = (np.arange(ns) - ns + 0.5) / ns  # -1 .. 0, cell centres
+    cs_r = -(np.sinh(3 * -s_rho) / np.sinh(3.0))  # stretched towards the surface, -1 .. 0, monotone
+    hc = 5.0
+
+    def depth_at(h, k):  # zeta = 0
+        if vtransform == 1:
+            return -(hc * s_rho[k] + (h - hc) * cs_r[k])
+        return -h * (hc * s_rho[k] + h * cs_r[k]) / (hc + h)
+
+    def east(x, y, d):
+        return 0.1 + 1e-5 * x + 0.002 * d
+
+    def north(x, y, d):
+        return -0.05 + 2e-5 * y - 0.001 * d
+
+    u = np.empty((ns, neta, nxi - 1))
+    v = np.empty((ns, neta - 1, nxi))
+    for k in range(ns):  # the staggered points' own depths (h is linear, so averages are exact)
+        xu = xi[:, :-1] + hstep / 2
+        u[k] = east(xu, eta[:, :-1], depth_at(40.0 + 0.01 * xu, k))
+        v[k] = north(xi[:-1], eta[:-1] + hstep / 2, depth_at(h_rho[:-1], k))
+    ds = xr.Dataset(
+        {"u": (("s_rho", "eta_u", "xi_u"), u), "v": (("s_rho", "eta_v", "xi_v"), v),
+         "h": (("eta_rho", "xi_rho"), h_rho), "Cs_r": (("s_rho",), cs_r), "hc": ((), hc), "Vtransform": ((), vtransform),
+         "x_rho": (("eta_rho", "xi_rho"), xi), "y_rho": (("eta_rho", "xi_rho"), eta)},
+        coords={"s_rho": s_rho})
+    field = ap.currents.from_dataset(ds, depths=[0.0, 10.0, 25.0, 60.0])
+    np.testing.assert_array_equal(field.z, [0.0, 10.0, 25.0, 60.0])
+    for depth in (10.0, 17.5, 25.0):
+        p = nodes(field, depth)
+        got = field.velocity(p)
+        ok = np.isfinite(got[:, 0])
+        assert ok.sum() > 30
+        # Exact but for the staggering: a level's depth is not linear in h, so the mean of two
+        # u-points' values sits a few 0.1 mm off the ρ-point's depth (< 1e-6 m/s here).
+        np.testing.assert_allclose(got[ok, 0], east(p[ok, 0], p[ok, 1], depth), rtol=0, atol=2e-6)
+        np.testing.assert_allclose(got[ok, 1], north(p[ok, 0], p[ok, 1], depth), rtol=0, atol=2e-6)
+    # 60 m is below the bottom where h < 60 m (x < 2 000 m): no water there.
+    deep = field.velocity(nodes(field, 60.0))
+    assert np.isnan(deep[nodes(field)[:, 0] < 1500.0, 0]).all()
+    # Without h and the rest, the levels cannot become depths: a clear error, or one level.
+    bare = ds.drop_vars(["h", "Cs_r", "hc", "Vtransform"])
+    with pytest.raises(ValueError, match="s_level"):
+        ap.currents.from_dataset(bare)
+    top = ap.currents.from_dataset(bare, s_level=-1)
+    assert len(top.z) == 1
