@@ -180,6 +180,8 @@ def from_dataset(data: Any, *, u: Optional[str] = None, v: Optional[str] = None,
     uvar, vvar = ds[u_name], ds[v_name]
     if any(d.startswith(("xi_", "eta_")) for d in uvar.dims):
         return _from_roms(ds, uvar, vvar, origin, resolution, time_origin, depths, s_level, out_of_domain)
+    if set(uvar.dims) == set(vvar.dims):
+        vvar = vvar.transpose(*uvar.dims)  # the same grid, stored in another order
     if uvar.dims != vvar.dims:
         raise ValueError(f"data: {u_name!r} has dimensions {uvar.dims} but {v_name!r} has {vvar.dims}; "
                          "they must share a grid")

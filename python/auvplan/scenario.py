@@ -268,7 +268,8 @@ class Scenario:
             if isinstance(default, float) and isinstance(value, int) and not isinstance(value, bool):
                 value = float(value)
             if type(value) is not type(default):
-                raise ValueError(f"scenario.{name} = {value!r}: must be a {type(default).__name__}")
+                kind = {int: "an integer", float: "a number", str: "a string"}[type(default)]
+                raise ValueError(f"scenario.{name} = {value!r}: must be {kind}")
             setattr(s, name, value)
         s.validate()
         return s

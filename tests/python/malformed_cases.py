@@ -1,0 +1,139 @@
+"""The malformed inputs of docs/malformed_inputs.md, one case per row: (id, what, how to make it,
+what it gets). `gets` is a pattern of the ValueError's message, or a function that checks a
+returned result for the inputs that are answered rather than refused."""
+
+from pathlib import Path
+
+import numpy as np
+
+import auvplan as ap
+
+V = ap.Vehicle.paper()
+
+
+def _graph():
+    return ap.OperatingGraph.random(10, seed=1)
+
+
+def _toml(tmp, text, name="s.toml"):
+    p = Path(tmp) / name
+    p.write_text(text) if isinstance(text, str) else p.write_bytes(text)
+    return ap.Scenario.load(p)
+
+
+def _nc(tmp, ds, name="d.nc"):
+    p = Path(tmp) / name
+    ds.to_netcdf(p)
+    return ap.currents.from_dataset(p)
+
+
+def _xr():
+    import xarray
+
+    return xarray
+
+
+def _plain(u_dims=("y", "x"), v_dims=("y", "x"), x=(0.0, 1.0), y=(0.0, 1.0), xattrs=None):
+    xr = _xr()
+    return xr.Dataset({"u": (u_dims, np.zeros((2, 2))), "v": (v_dims, np.zeros((2, 2)))},
+                      coords={"x": ("x", np.array(x), xattrs or {}), "y": ("y", np.array(y))})
+
+
+def _unreachable(leg):
+    assert leg.status == "unreachable" and leg.travel_time == float("inf") and leg.message
+
+
+def _infeasible(route):
+    assert route.status == "infeasible" and route.nodes == [] and route.message
+
+
+CASES = [
+    # -- Python API -----------------------------------------------------------------------------
+    ("M01", "a NaN in a node position", lambda t: ap.OperatingGraph([[0, 0, 0], [np.nan, 0, 0]], [[0, 1]]),
+     "positions"),
+    ("M02", "node positions of the wrong shape (n, 2)", lambda t: ap.OperatingGraph(np.zeros((3, 2)), [[0, 1]]),
+     "positions"),
+    ("M03", "an empty graph", lambda t: ap.OperatingGraph(np.zeros((0, 3)), np.zeros((0, 2), int)), "positions"),
+    ("M04", "an edge to a node that does not exist", lambda t: ap.OperatingGraph(np.eye(3), [[0, 5]]), "edges"),
+    ("M05", "an unknown target node", lambda t: ap.plan_route(_graph(), 0, 99, 7200.0, V), "target"),
+    ("M06", "a negative budget", lambda t: ap.plan_route(_graph(), 0, 9, -5.0, V), "budget"),
+    ("M07", "an infinite budget", lambda t: ap.plan_route(_graph(), 0, 9, float("inf"), V), "budget"),
+    ("M08", "a NaN battery time", lambda t: ap.MissionSupervisor(_graph(), ap.UniformCurrentField(0, 0), V,
+                                                                 float("nan"), 0, 9), "battery_time"),
+    ("M09", "a negative vortex radius", lambda t: ap.LambVortexField(np.zeros((1, 2)), [-1.0], [1.0]), "radii"),
+    ("M10", "a non-increasing grid axis",
+     lambda t: ap.GridCurrentField([0, 2, 1], [0, 1], np.zeros((2, 3)), np.zeros((2, 3))), r"x\[2\]"),
+    ("M11", "an infinite current value",
+     lambda t: ap.GridCurrentField([0, 1], [0, 1], np.full((2, 2), np.inf), np.zeros((2, 2))), r"u\[0,0\]"),
+    ("M12", "current arrays of different shapes",
+     lambda t: ap.GridCurrentField([0, 1], [0, 1], np.zeros((2, 2)), np.zeros((3, 2))), "v.shape"),
+    ("M13", "a current faster than the vehicle everywhere (answered: the leg is unreachable)",
+     lambda t: ap.plan_local_path([0, 0, 0], [3000, 0, 0], ap.UniformCurrentField(-5.0, 0.0), V, iterations=5),
+     _unreachable),
+    ("M14", "a current faster than the vehicle everywhere, for a route (answered: infeasible)",
+     lambda t: ap.plan_route(_graph(), 0, 9, 7200.0, V, field=ap.UniformCurrentField(-9.0, -9.0)), _infeasible),
+    ("M15", "an unknown solver name", lambda t: ap.plan_local_path([0, 0, 0], [100, 0, 0],
+                                                                  ap.UniformCurrentField(0, 0), V, solver="magic"),
+     "solver"),
+    ("M16", "an unknown NLopt algorithm", lambda t: ap.plan_route(_graph(), 0, 9, 7200.0, V, solver="nlopt:XX"),
+     "solver"),
+    ("M17", "a population of zero", lambda t: ap.plan_local_path([0, 0, 0], [100, 0, 0], ap.UniformCurrentField(0, 0),
+                                                                V, population=0), "population"),
+    ("M18", "an unknown option", lambda t: ap.plan_route(_graph(), 0, 9, 7200.0, V, warp=1), "warp"),
+    ("M19", "a negative seed", lambda t: ap.plan_route(_graph(), 0, 9, 7200.0, V, seed=-1), "seed"),
+    ("M20", "a vehicle speed of zero", lambda t: ap.Vehicle(speed=0.0), "speed"),
+    ("M21", "a leg that starts where it ends", lambda t: ap.plan_local_path([5, 5, 0], [5, 5, 0],
+                                                                          ap.UniformCurrentField(0, 0), V), "goal"),
+    ("M22", "a negative measured leg time", lambda t: _negative_leg(), "measured_time"),
+    ("M23", "optimiser bounds with lower > upper", lambda t: ap.minimize("sphere", [[1.0, -1.0]]), "bounds"),
+    ("M24", "a NaN in a path to evaluate", lambda t: ap.evaluate_path(np.array([[0, 0, 0], [np.nan, 1, 0.0]]),
+                                                                     ap.UniformCurrentField(0, 0), V), "points"),
+    # -- the TOML scenario -----------------------------------------------------------------------
+    ("M25", "a file that is not TOML", lambda t: _toml(t, "[scenario\nseed = 1"), "not valid TOML"),
+    ("M26", "no [scenario] table", lambda t: _toml(t, "seed = 1\n"), r"\[scenario\]"),
+    ("M27", "an unknown key", lambda t: _toml(t, "[scenario]\nspeed = 3\n"), "unknown setting"),
+    ("M28", "a value of the wrong type", lambda t: _toml(t, '[scenario]\nn_nodes = "forty"\n'), "n_nodes"),
+    ("M29", "a NaN battery time", lambda t: _toml(t, "[scenario]\nbattery_time = nan\n"), "battery_time"),
+    ("M30", "a negative vortex radius", lambda t: _toml(t, "[scenario]\nradius_min = -5.0\n"), "radius_min"),
+    ("M31", "a graph too large for the machine", lambda t: _toml(t, "[scenario]\nn_nodes = 100000000000\n"),
+     "n_nodes"),
+    ("M32", "an unknown policy", lambda t: _toml(t, '[scenario]\npolicy = "lazy"\n'), "policy"),
+    ("M33", "a file that is not UTF-8", lambda t: _toml(t, b"[scenario]\nseed = \xff\n"), "not UTF-8"),
+    ("M34", "a scenario file that does not exist", lambda t: ap.Scenario.load(Path(t) / "none.toml"), "no such file"),
+    ("M35", "a waypoints file that does not exist",
+     lambda t: _toml(t, '[scenario]\nwaypoints = "none.csv"\n').graph(), "no such file"),
+    ("M36", "an origin that is not lat, lon", lambda t: _toml(t, '[scenario]\norigin = "north"\n'), "origin"),
+    # -- the data loaders ------------------------------------------------------------------------
+    ("M37", "a corrupt NetCDF file",
+     lambda t: (Path(t) / "bad.nc").write_bytes(b"\x89HDF\r\n\x1a\n" + b"\0" * 64) and
+     ap.currents.from_dataset(Path(t) / "bad.nc"), "not a readable"),
+    ("M38", "data without velocity variables",
+     lambda t: ap.currents.from_dataset(_xr().Dataset({"temp": (("y", "x"), np.zeros((2, 2)))})), "no u velocity"),
+    ("M39", "an axis that repeats a value", lambda t: ap.currents.from_dataset(_plain(x=(0.0, 0.0))), "repeats"),
+    ("M40", "latitudes beyond ±90", lambda t: _nc(t, _latitudes()), "beyond"),
+    ("M41", "an axis in unknown units", lambda t: ap.currents.from_dataset(_plain(xattrs={"units": "furlongs"})),
+     "units"),
+    ("M42", "u and v on different grids",
+     lambda t: ap.currents.from_dataset(_plain(v_dims=("y", "w"))), "share a grid"),
+    ("M43", "CSV current points all on one line",
+     lambda t: ap.currents.from_points(np.column_stack([np.arange(5.0), np.arange(5.0), np.zeros(5), np.zeros(5)]),
+                                       resolution=1.0), "span"),
+    ("M44", "a waypoints CSV without positions",
+     lambda t: (Path(t) / "w.csv").write_text("a,b\n1,2\n") and ap.waypoints.from_csv(Path(t) / "w.csv"),
+     "needs columns"),
+    ("M45", "a GeoJSON that is not a FeatureCollection",
+     lambda t: ap.waypoints.from_geojson({"type": "Point", "coordinates": [0, 0]}), "FeatureCollection"),
+]
+
+
+def _negative_leg():
+    m = ap.MissionSupervisor(_graph(), ap.UniformCurrentField(0, 0), V, 7200.0, 0, 9)
+    m.plan_next_leg()
+    m.report_leg(-1.0)
+
+
+def _latitudes():
+    xr = _xr()
+    return xr.Dataset({"uo": (("lat", "lon"), np.zeros((2, 2))), "vo": (("lat", "lon"), np.zeros((2, 2)))},
+                      coords={"lat": ("lat", [80.0, 100.0], {"units": "degrees_north"}),
+                              "lon": ("lon", [0.0, 1.0], {"units": "degrees_east"})})
