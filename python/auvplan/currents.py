@@ -128,6 +128,7 @@ def _seconds(values: np.ndarray, time_origin: Any, dim: str) -> np.ndarray:
         origin = values[0] if time_origin is None else np.datetime64(time_origin)
         return (values - origin) / np.timedelta64(1, "s")
     values = np.asarray(values, float)
+    _check_axis(dim, values)
     return values - (values[0] if time_origin is None else float(time_origin))
 
 
@@ -204,8 +205,8 @@ def from_dataset(data: Any, *, u: Optional[str] = None, v: Optional[str] = None,
     hx, hy = (found["lon"], found["lat"]) if geographic else (found["x"], found["y"])
     lead = [found[k] for k in ("time", "depth") if k in found]
     order = lead + [hy, hx]
-    uu = np.asarray(uvar.transpose(*order).values, float)
-    vv = np.asarray(vvar.transpose(*order).values, float)
+    uu = _unpacked(uvar.transpose(*order))
+    vv = _unpacked(vvar.transpose(*order))
 
     t = z = None
     if "time" in found:
@@ -221,8 +222,12 @@ def from_dataset(data: Any, *, u: Optional[str] = None, v: Optional[str] = None,
         axis = 1 if t is not None else 0
         z, uu, vv = z[zk], np.take(uu, zk, axis=axis), np.take(vv, zk, axis=axis)
 
-    ax = np.asarray(ds[hx].values, float) if hx in ds.variables else np.arange(uu.shape[-1], dtype=float)
-    ay = np.asarray(ds[hy].values, float) if hy in ds.variables else np.arange(uu.shape[-2], dtype=float)
+    for name in (hx, hy):
+        if name not in ds.variables:
+            raise ValueError(f"data: axis {name!r} has no coordinate values (positions are needed, not indices)")
+    ax, ay = np.asarray(ds[hx].values, float), np.asarray(ds[hy].values, float)
+    _check_axis(hx, ax)
+    _check_axis(hy, ay)
     if geographic:
         if np.any(np.abs(ay) > 90.0):
             raise ValueError(f"data: latitude {hy!r} has values beyond ±90 degrees")
@@ -238,6 +243,22 @@ def from_dataset(data: Any, *, u: Optional[str] = None, v: Optional[str] = None,
     else:
         x, y = ax * _metres(ds, hx), ay * _metres(ds, hy)
     return _field(x, y, uu, vv, t, z, out_of_domain)
+
+
+def _unpacked(var) -> np.ndarray:
+    """A variable's values in m/s: packed values (a Dataset opened with mask_and_scale=False) are
+    unpacked here, fill and missing values become NaN; infinite values are refused."""
+    values = np.asarray(var.values)
+    attrs = var.attrs
+    out = values.astype(float)
+    if any(k in attrs for k in ("scale_factor", "add_offset", "_FillValue", "missing_value")):
+        for key in ("_FillValue", "missing_value"):
+            if key in attrs:
+                out[np.isin(values, np.atleast_1d(attrs[key]))] = np.nan
+        out = out * float(attrs.get("scale_factor", 1.0)) + float(attrs.get("add_offset", 0.0))
+    if np.isinf(out).any():
+        raise ValueError(f"data: {var.name!r} has infinite values; NaN marks land or missing data")
+    return out
 
 
 def _field(x, y, uu, vv, t, z, out_of_domain) -> "_core.GridCurrentField":
@@ -334,8 +355,8 @@ def _from_roms(ds, uvar, vvar, origin, resolution, time_origin, depths, s_level,
     order = [d for d in (t_dim, s_dim) if d is not None]
     uvar = uvar.transpose(*order, "eta_u", "xi_u")
     vvar = vvar.transpose(*order, "eta_v", "xi_v")
-    u = np.asarray(uvar.values, float)
-    v = np.asarray(vvar.values, float)
+    u = _unpacked(uvar)
+    v = _unpacked(vvar)
     # Interior ρ-points: u between its two neighbours in ξ, v in η.
     ur = 0.5 * (u[..., 1:-1, :-1] + u[..., 1:-1, 1:])
     vr = 0.5 * (v[..., :-1, 1:-1] + v[..., 1:, 1:-1])
@@ -354,8 +375,11 @@ def _from_roms(ds, uvar, vvar, origin, resolution, time_origin, depths, s_level,
         py = np.asarray(ds["y_rho"].values, float)[1:-1, 1:-1]
         fu, fv = ue, vn
     elif "lon_rho" in ds.variables and "lat_rho" in ds.variables:
-        lon = _wrap_longitudes(np.asarray(ds["lon_rho"].values, float))[1:-1, 1:-1]
+        lon = np.asarray(ds["lon_rho"].values, float)
         lat = np.asarray(ds["lat_rho"].values, float)[1:-1, 1:-1]
+        _check_axis("lon_rho", lon)
+        _check_axis("lat_rho", lat)
+        lon = _wrap_longitudes(lon)[1:-1, 1:-1]
         frame = _frame_for(origin, lon, lat)
         px, py = frame.to_xy(lon, lat)
         east, north = frame.axes(lon, lat)
@@ -363,6 +387,8 @@ def _from_roms(ds, uvar, vvar, origin, resolution, time_origin, depths, s_level,
         fv = ue * east[..., 1] + vn * north[..., 1]
     else:
         raise ValueError("data: a ROMS grid needs x_rho/y_rho (metres) or lon_rho/lat_rho")
+    _check_axis("x_rho / lon_rho", px)
+    _check_axis("y_rho / lat_rho", py)
     z = None
     if s_dim is not None:  # terrain-following s-levels into fixed depths
         level_depths = _roms_depths(ds, s_dim, t_dim)  # (t?, s, eta, xi) at the interior ρ-points
@@ -377,7 +403,10 @@ def _from_roms(ds, uvar, vvar, origin, resolution, time_origin, depths, s_level,
     src = np.column_stack([px.ravel(), py.ravel()])
     values = np.concatenate([np.moveaxis(a.reshape((-1,) + a.shape[-2:]), 0, -1).reshape(src.shape[0], -1)
                              for a in (fu, fv)], axis=1)
-    f = LinearNDInterpolator(src, values, fill_value=np.nan)(tx, ty)  # (ny, nx, 2 * snapshots)
+    try:
+        f = LinearNDInterpolator(src, values, fill_value=np.nan)(tx, ty)  # (ny, nx, 2 * snapshots)
+    except Exception as e:  # qhull: the ρ-points do not span an area
+        raise ValueError(f"data: the ROMS ρ-points do not span an area ({type(e).__name__})") from None
     half = f.shape[-1] // 2
     gu = np.moveaxis(f[..., :half], -1, 0).reshape(lead + tx.shape)
     gv = np.moveaxis(f[..., half:], -1, 0).reshape(lead + tx.shape)
@@ -482,6 +511,8 @@ def from_points(table: Union[str, Path, np.ndarray], *, resolution: float,
         raise ValueError(f"table: {len(pts)} point(s); at least 3 not on one line are needed")
     if not np.all(np.isfinite(pts[:, :2])):
         raise ValueError("table: x and y must be finite")
+    if np.isinf(pts[:, 2:]).any():
+        raise ValueError("table: u and v must be finite (NaN marks missing data)")
     x, y = _target_axes(pts[:, 0:1].T, pts[:, 1:2].T, (2, 2), resolution, inside=False)
     tx, ty = np.meshgrid(x, y)
     try:

@@ -314,3 +314,18 @@ def test_roms_s_levels_become_depths(tmp_path, vtransform):
         ap.currents.from_dataset(bare)
     top = ap.currents.from_dataset(bare, s_level=-1)
     assert len(top.z) == 1
+
+
+def test_packed_values_in_a_dataset_opened_raw(tmp_path):
+    # The same HYCOM-style packing, handed over as a Dataset opened without decoding.
+    x = np.array([0.0, 1000.0, 2000.0])
+    y = np.array([0.0, 1000.0])
+    raw = np.array([[100, 200, -30000], [300, 400, 500]], np.int16)
+    attrs = {"scale_factor": 0.001, "add_offset": 0.0, "_FillValue": np.int16(-30000)}
+    ds = xr.Dataset({"water_u": (("y", "x"), raw, attrs), "water_v": (("y", "x"), raw, attrs)},
+                    coords={"x": x, "y": y})
+    field = ap.currents.from_dataset(ds)
+    np.testing.assert_allclose(field.velocity([[0.0, 0.0, 0.0]])[0], [0.1, 0.1])
+    assert np.isnan(field.velocity([[2000.0, 0.0, 0.0]])[0, 0])
+    with pytest.raises(ValueError, match="coordinate values"):
+        ap.currents.from_dataset(xr.Dataset({"u": (("y", "x"), np.zeros((2, 2))), "v": (("y", "x"), np.zeros((2, 2)))}))
