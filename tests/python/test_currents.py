@@ -108,16 +108,23 @@ def test_the_planners_avoid_land(tmp_path):
         assert np.all(np.isfinite(field.velocity(leg.points, 0.0)))
 
 
+def hycom_field(lon, lat, depth):
+    """Linear in lon, lat and depth, with every value on the 0.25° grid a whole number of the
+    packing's 0.001 m/s: packing loses nothing, so the file must read back to float32 precision."""
+    return (0.1 + 0.02 * lon + 0.008 * (lat - 44.0) + 0.001 * depth,
+            -0.05 + 0.012 * lon - 0.004 * (lat - 44.0))
+
+
 def test_hycom_packed_shorts_and_the_longitude_wrap(tmp_path):
-    # A subset across Greenwich from a 0..360 grid comes as 0..1.5 then 358..359.5.
+    # A subset across Greenwich from a 0..360 grid comes as 0..1.5 then 358..359.75.
     lon = np.concatenate([np.arange(0.0, 1.51, 0.25), np.arange(358.0, 359.76, 0.25)])
     lat = np.arange(43.0, 45.01, 0.25)
     depth = np.array([0.0, 20.0])
     signed = np.where(lon > 180, lon - 360, lon)
     D, LAT, LON = np.meshgrid(depth, lat, signed, indexing="ij")
-    u, v = east_north(LON, LAT, D)
+    u, v = hycom_field(LON, LAT, D)
     u[:, 0, 0] = np.nan  # missing: written as the fill value
-    ds = xr.Dataset({"water_u": (("depth", "lat", "lon"), u[None][0]), "water_v": (("depth", "lat", "lon"), v)},
+    ds = xr.Dataset({"water_u": (("depth", "lat", "lon"), u), "water_v": (("depth", "lat", "lon"), v)},
                     coords={"depth": depth, "lat": ("lat", lat, {"units": "degrees_north"}),
                             "lon": ("lon", lon, {"units": "degrees_east"})})
     for name in ("water_u", "water_v"):
@@ -127,22 +134,18 @@ def test_hycom_packed_shorts_and_the_longitude_wrap(tmp_path):
     raw = xr.open_dataset(path, mask_and_scale=False)
     assert raw["water_u"].dtype == np.int16  # really packed
     field = ap.currents.from_dataset(path, origin=(44.0, 0.0))
-    p = nodes(field, 20.0)
-    got = field.velocity(p, 0.0)
-    crs = pyproj.CRS.from_proj4("+proj=aeqd +lat_0=44 +lon_0=0 +datum=WGS84 +units=m")
-    lon_q, lat_q = pyproj.Transformer.from_crs(crs, "EPSG:4326", always_xy=True).transform(p[:, 0], p[:, 1])
-    assert np.min(lon_q) < -1.5 and np.max(lon_q) > 1.0  # both sides of Greenwich, one piece
-    water = np.isfinite(got[:, 0])
-    assert water.mean() > 0.9
-    # Packed to 0.001 m/s: the field is read back to that quantum (and the interpolation of the
-    # quantised values can move it by at most one quantum).
-    lon_q, lat_q = np.asarray(lon_q), np.asarray(lat_q)
-    ue, vn = east_north(lon_q, lat_q, 20.0)
-    crs_x, crs_y = in_frame_about((44.0, 0.0), lon_q, lat_q, ue, vn)
-    np.testing.assert_allclose(got[water, 0], crs_x[water], atol=1.5e-3)
-    np.testing.assert_allclose(got[water, 1], crs_y[water], atol=1.5e-3)
-    # Where a fill value was, the field is NaN (forbidden), not zero.
-    assert not water.all()
+    for d in (0.0, 20.0, 7.5):
+        p = nodes(field, d)
+        got = field.velocity(p, 0.0)
+        crs = pyproj.CRS.from_proj4("+proj=aeqd +lat_0=44 +lon_0=0 +datum=WGS84 +units=m")
+        lon_q, lat_q = pyproj.Transformer.from_crs(crs, "EPSG:4326", always_xy=True).transform(p[:, 0], p[:, 1])
+        lon_q, lat_q = np.asarray(lon_q), np.asarray(lat_q)
+        assert np.min(lon_q) < -1.5 and np.max(lon_q) > 1.0  # both sides of Greenwich, one piece
+        water = np.isfinite(got[:, 0])
+        assert 0.9 < water.mean() < 1.0  # where a fill value was, the field is NaN, not zero
+        ex, ey = in_frame_about((44.0, 0.0), lon_q, lat_q, *hycom_field(lon_q, lat_q, d))
+        np.testing.assert_allclose(got[water, 0], ex[water], rtol=2e-6, atol=2e-7)
+        np.testing.assert_allclose(got[water, 1], ey[water], rtol=2e-6, atol=2e-7)
 
 
 def roms(tmp_path, angle_deg=30.0):
