@@ -68,6 +68,7 @@ bench: python
 	$(VENV)/bin/python benchmarks/local_paths.py
 	$(VENV)/bin/python benchmarks/routes.py
 	$(VENV)/bin/python benchmarks/missions.py
+	$(VENV)/bin/python benchmarks/currents.py
 
 clean:
 	rm -rf build $(VENV)
