@@ -53,7 +53,7 @@ MissionSupervisor::MissionSupervisor(const OperatingGraph& graph, const CurrentF
     report_.visited = {start};
     edge_times_ = expected_edge_times(graph_, vehicle_, options_.edge_cost_model, &field_);
     // At the start nothing is lost by not setting out: the reserve is kept strictly.
-    const Route route = plan_from(start, battery_time, /*may_spend_reserve=*/false);
+    const Route route = plan_from(start, battery_time, /*may_spend_margins=*/false);
     if (route.status != RouteStatus::Feasible) {
         report_.status = MissionStatus::InfeasibleStart;
         report_.message = route.message + (reserve_kept() > 0.0 ? " (the battery less the " +

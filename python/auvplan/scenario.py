@@ -26,7 +26,7 @@ else:  # pragma: no cover - older Pythons
 
 
 def _toml_string(text: str) -> str:
-    """A TOML basic string: quotes and backslashes escaped, control characters as \\uXXXX."""
+    """A TOML basic string: quotes and backslashes escaped, control characters as \\u escapes."""
     out = []
     for ch in text:
         if ch in '"\\':
