@@ -340,11 +340,13 @@ void RouteContext::lengthen(Walk& walk, int expansions) const {
         return best;
     };
     std::vector<int> step_edges;
+    std::vector<double> step_times;
     for (std::size_t k = 0; k + 1 < walk.nodes.size(); ++k) {
         const Arc* arc = step_arc(walk.nodes[k], walk.nodes[k + 1]);
         if (!arc) return;  // not a walk on this request's edges: leave it alone
         used[static_cast<std::size_t>(arc->edge)] = 1;
         step_edges.push_back(arc->edge);
+        step_times.push_back(arc->time);
     }
     std::vector<int> path, best_path;
     for (;;) {
@@ -355,9 +357,7 @@ void RouteContext::lengthen(Walk& walk, int expansions) const {
         for (std::size_t k = 0; k + 1 < walk.nodes.size() && best_gain < slack; ++k) {
             const int a = walk.nodes[k], b = walk.nodes[k + 1];
             const auto e = static_cast<std::size_t>(step_edges[k]);
-            double step_time = 0.0;
-            for (const Arc& arc : out_[static_cast<std::size_t>(a)])
-                if (arc.edge == step_edges[k] && arc.to == b) step_time = arc.time;
+            const double step_time = step_times[k];
             const double most = step_time + slack;
             const Row& to_b = reverse(b);  // fastest times to b on all usable edges: a lower bound
             used[e] = 0;                   // the step itself may end a loop through a
@@ -389,18 +389,23 @@ void RouteContext::lengthen(Walk& walk, int expansions) const {
         if (!(best_gain > 0.0)) return;
         // Splice the longer path in place of the step and mark its edges.
         used[static_cast<std::size_t>(step_edges[best_step])] = 0;
-        std::vector<int> nodes(walk.nodes.begin(), walk.nodes.begin() + static_cast<std::ptrdiff_t>(best_step) + 1);
-        std::vector<int> edges(step_edges.begin(), step_edges.begin() + static_cast<std::ptrdiff_t>(best_step));
+        const auto at = static_cast<std::ptrdiff_t>(best_step);
+        std::vector<int> nodes(walk.nodes.begin(), walk.nodes.begin() + at + 1);
+        std::vector<int> edges(step_edges.begin(), step_edges.begin() + at);
+        std::vector<double> times(step_times.begin(), step_times.begin() + at);
         for (int v : best_path) {
             const Arc* arc = step_arc(nodes.back(), v);
             used[static_cast<std::size_t>(arc->edge)] = 1;
             edges.push_back(arc->edge);
+            times.push_back(arc->time);
             nodes.push_back(v);
         }
-        nodes.insert(nodes.end(), walk.nodes.begin() + static_cast<std::ptrdiff_t>(best_step) + 2, walk.nodes.end());
-        edges.insert(edges.end(), step_edges.begin() + static_cast<std::ptrdiff_t>(best_step) + 1, step_edges.end());
+        nodes.insert(nodes.end(), walk.nodes.begin() + at + 2, walk.nodes.end());
+        edges.insert(edges.end(), step_edges.begin() + at + 1, step_edges.end());
+        times.insert(times.end(), step_times.begin() + at + 1, step_times.end());
         walk.nodes = std::move(nodes);
         step_edges = std::move(edges);
+        step_times = std::move(times);
         walk.time += best_gain;
         walk.score = walk_score(walk.nodes);
     }

@@ -36,14 +36,17 @@ class Waypoints:
     frame: Optional[LocalFrame]
 
     def index(self, name: Union[str, int]) -> int:
-        """The node of a waypoint by name (or an index given as an int or its string)."""
-        if isinstance(name, (int, np.integer)) and not isinstance(name, bool):
-            if 0 <= int(name) < len(self.names):
-                return int(name)
-        elif str(name) in self.names:
-            return self.names.index(str(name))
-        raise ValueError(f"waypoint = {name!r}: no such waypoint; known: {self.names[:10]}"
-                         f"{' ...' if len(self.names) > 10 else ''}")
+        """The node of a waypoint by name (or an index given as an int)."""
+        return _lookup(self.names, name)
+
+
+def _lookup(names: List[str], name: Union[str, int]) -> int:
+    if isinstance(name, (int, np.integer)) and not isinstance(name, bool):
+        if 0 <= int(name) < len(names):
+            return int(name)
+    elif str(name) in names:
+        return names.index(str(name))
+    raise ValueError(f"waypoint = {name!r}: no such waypoint; known: {names[:10]}{' ...' if len(names) > 10 else ''}")
 
 
 def _join_nearest(xy: np.ndarray, k: int) -> List[Tuple[int, int]]:
@@ -86,7 +89,6 @@ def _build(xy: np.ndarray, depth: np.ndarray, scores: np.ndarray, names: List[st
             raise ValueError(f"{source}: a waypoint's {label} is not a finite number")
     if isinstance(k_nearest, bool) or not isinstance(k_nearest, int) or k_nearest < 1:
         raise ValueError(f"k_nearest = {k_nearest!r}: must be a positive integer")
-    wp = Waypoints(None, names, frame)  # type: ignore[arg-type]
     if edges is None:
         pairs = _join_nearest(xy, k_nearest)
     else:
@@ -94,10 +96,10 @@ def _build(xy: np.ndarray, depth: np.ndarray, scores: np.ndarray, names: List[st
         for k, e in enumerate(edges):
             if not isinstance(e, (tuple, list)) or len(e) != 2:
                 raise ValueError(f"edges[{k}] = {e!r}: must be a pair of waypoints")
-            pairs.append((wp.index(e[0]), wp.index(e[1])))
+            pairs.append((_lookup(names, e[0]), _lookup(names, e[1])))
     positions = np.column_stack([xy, depth])
-    wp.graph = _core.OperatingGraph(positions, np.asarray(pairs, dtype=np.int64).reshape(-1, 2), scores)
-    return wp
+    graph = _core.OperatingGraph(positions, np.asarray(pairs, dtype=np.int64).reshape(-1, 2), scores)
+    return Waypoints(graph, names, frame)
 
 
 def _frame(origin: Optional[Tuple[float, float]], lon: np.ndarray, lat: np.ndarray) -> LocalFrame:
