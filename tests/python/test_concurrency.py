@@ -27,18 +27,18 @@ def route(seed):
 def test_the_gil_is_released_while_planning():
     # Count in Python while another thread is inside one planning call. Were the GIL held through
     # the call, the count could move at most for about one switch interval (the interpreter hands
-    # the GIL over at most that often); released, it moves for the whole call.
-    g = ap.OperatingGraph.random(400, seed=1)
-    request = ap.route.request(g, 0, 399, 60000.0, V, cost_model="paper")
-    options = ap.RoutePlannerOptions()
-    options.kicks = 3000
+    # the GIL over at most that often); released, it moves for the whole call. The call is a leg
+    # planned for a fixed 3 000 FOA iterations (about a second), so its length does not vary.
+    def one_call():
+        ap.plan_local_path([500.0, 500.0, 10.0], [3500.0, 2500.0, 10.0], FIELD, V, seed=1, iterations=3000)
+
     count = 0
     marks = {}
     done = threading.Event()
 
     def plan():
         marks["start"] = count
-        ap._core._plan_route(g, request, options)
+        one_call()
         marks["end"] = count
         done.set()
 
