@@ -41,8 +41,10 @@ configure_file(cmake/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/auvpla
 add_library(auvplan
   cpp/src/bspline.cpp
   cpp/src/current.cpp
+  cpp/src/curvilinear_current.cpp
   cpp/src/firefly.cpp
   cpp/src/graph.cpp
+  cpp/src/gridded_values.cpp
   cpp/src/kinematics.cpp
   cpp/src/local_planner.cpp
   cpp/src/mission.cpp

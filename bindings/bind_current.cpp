@@ -1,7 +1,10 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <cmath>
+
 #include "auvplan/current.hpp"
+#include "auvplan/curvilinear_current.hpp"
 #include "convert.hpp"
 
 namespace py = pybind11;
@@ -60,6 +63,22 @@ py::array_t<double> batch_velocity(const CurrentField& f, py::handle points, py:
     return to_numpy(v);
 }
 
+/// The planners' lookup at points (m,2|3): NaN where there is no water or no data.
+py::array_t<double> batch_sample(const CurrentField& f, py::handle points, py::handle t) {
+    const Eigen::MatrixXd p = to_matrix(points, "points", 2, 3);
+    auto np = py::module_::import("numpy");
+    const bool one_time = np.attr("ndim")(t).cast<int>() == 0;
+    const Eigen::VectorXd times =
+        one_time ? Eigen::VectorXd::Constant(p.rows(), to_double(t, "t")) : to_vector(t, "t", p.rows());
+    Eigen::MatrixX2d v(p.rows(), 2);
+    {
+        py::gil_scoped_release release;
+        for (Eigen::Index k = 0; k < p.rows(); ++k)
+            v.row(k) = f.sample(p(k, 0), p(k, 1), p.cols() == 3 ? p(k, 2) : 0.0, times(k)).transpose();
+    }
+    return to_numpy(v);
+}
+
 }  // namespace
 
 void bind_current(py::module_& m) {
@@ -67,7 +86,16 @@ void bind_current(py::module_& m) {
                                                             "A 2D current field (u east, v north, m/s)")
         .def("velocity", &batch_velocity, py::arg("points"), py::arg("t") = 0.0,
              "Current at points (m,2|3) at time t (scalar, or one per point): (m,2) array of (u, v)")
-        .def_property_readonly("is_steady", &CurrentField::is_steady);
+        .def("sample", &batch_sample, py::arg("points"), py::arg("t") = 0.0,
+             "The planners' lookup: like velocity, but NaN (no water or no data: forbidden) where velocity "
+             "would raise DomainError under out_of_domain='error'")
+        .def_property_readonly("is_steady", &CurrentField::is_steady)
+        .def_property_readonly("has_gaps", &CurrentField::has_gaps,
+                               "True when the field has land, missing data or no data outside it")
+        .def_property_readonly("time_span",
+                               [](const CurrentField& f) { return py::make_tuple(f.time_begin(), f.time_end()); },
+                               "(first, last) time the field has data for (s); (-inf, inf) when steady")
+        .def_property_readonly("out_of_domain", [](const CurrentField& f) { return policy_name(f.policy()); });
 
     py::class_<UniformCurrentField, CurrentField, std::shared_ptr<UniformCurrentField>>(m, "UniformCurrentField")
         .def(py::init([](py::object u, py::object v) {
@@ -152,6 +180,45 @@ void bind_current(py::module_& m) {
         .def_property_readonly("x", [](const GridCurrentField& f) { return to_numpy_vector(f.x()); })
         .def_property_readonly("y", [](const GridCurrentField& f) { return to_numpy_vector(f.y()); })
         .def_property_readonly("z", [](const GridCurrentField& f) { return to_numpy_vector(f.z()); })
-        .def_property_readonly("t", [](const GridCurrentField& f) { return to_numpy_vector(f.t()); })
-        .def_property_readonly("out_of_domain", [](const GridCurrentField& f) { return policy_name(f.policy()); });
+        .def_property_readonly("t", [](const GridCurrentField& f) { return to_numpy_vector(f.t()); });
+
+    py::class_<CurvilinearCurrentField, CurrentField, std::shared_ptr<CurvilinearCurrentField>>(
+        m, "CurvilinearCurrentField",
+        "A current on the data's own grid: CurvilinearCurrentField(px, py, u, v, t=None, *, z=None, "
+        "out_of_domain='error') with node positions px, py (ny, nx) in metres of the local frame and u, v as for "
+        "GridCurrentField (frame components); bilinear in the grid's own cells (their map inverted at each "
+        "lookup), linear in depth and time. A point is land (NaN) exactly when its nearest node in grid-index "
+        "space is NaN; near land only wet corners contribute. Outside the grid: 'error' no data (velocity raises "
+        "DomainError, the planners see NaN), 'zero' still water, 'clamp' the nearest point of the grid")
+        .def(py::init([](py::object px, py::object py_, py::object u, py::object v, py::object t, py::object z,
+                         const std::string& out_of_domain) {
+                 const OutOfDomain policy = policy_from(out_of_domain);
+                 const bool timed = !t.is_none(), levels = !z.is_none();
+                 const Eigen::VectorXd tv = timed ? to_vector(t, "t") : Eigen::VectorXd::Zero(1);
+                 const Eigen::VectorXd zv = levels ? to_vector(z, "z") : Eigen::VectorXd::Zero(1);
+                 const auto pxs = snapshots(px, "px", false, false), pys = snapshots(py_, "py", false, false);
+                 const auto us = snapshots(u, "u", timed, levels), vs = snapshots(v, "v", timed, levels);
+                 py::gil_scoped_release release;  // building the cell lookup of a large grid takes a while
+                 return std::make_shared<CurvilinearCurrentField>(pxs[0], pys[0], zv, tv, us, vs, policy);
+             }),
+             py::arg("px"), py::arg("py"), py::arg("u"), py::arg("v"), py::arg("t") = py::none(), py::kw_only(),
+             py::arg("z") = py::none(), py::arg("out_of_domain") = "error")
+        .def(
+            "grid_position",
+            [](const CurvilinearCurrentField& f, py::handle points) {
+                const Eigen::MatrixXd p = to_matrix(points, "points", 2, 3);
+                Eigen::MatrixX2d out(p.rows(), 2);
+                for (Eigen::Index k = 0; k < p.rows(); ++k) {
+                    double gi = 0.0, gj = 0.0;
+                    if (!f.grid_position(p(k, 0), p(k, 1), gi, gj)) gi = gj = std::nan("");
+                    out(k, 0) = gi;
+                    out(k, 1) = gj;
+                }
+                return to_numpy(out);
+            },
+            py::arg("points"), "Fractional grid positions (i + a, j + b) of points (m,2|3); NaN outside every cell")
+        .def_property_readonly("px", [](const CurvilinearCurrentField& f) { return to_numpy(f.px()); })
+        .def_property_readonly("py", [](const CurvilinearCurrentField& f) { return to_numpy(f.py()); })
+        .def_property_readonly("z", [](const CurvilinearCurrentField& f) { return to_numpy_vector(f.z()); })
+        .def_property_readonly("t", [](const CurvilinearCurrentField& f) { return to_numpy_vector(f.t()); });
 }

@@ -25,6 +25,9 @@ void bind_kinematics(py::module_& m) {
         .def_readonly("cost", &PathCost::cost)
         .def_readonly("feasible", &PathCost::feasible)
         .def_property_readonly("violations", [](const PathCost& e) { return violations_dict(e.violations); })
+        .def_property_readonly("no_data_at", [](const PathCost& e) { return to_numpy_vector(Eigen::VectorXd(e.no_data_at)); },
+                               "The first point (3,) where the path has no water or no data; NaN when none")
+        .def_readonly("no_data_time", &PathCost::no_data_time, "When the path reaches no_data_at (s); NaN when never")
         .def("__repr__", [](const PathCost& e) {
             return "PathCost(travel_time=" + std::to_string(e.travel_time) + ", length=" + std::to_string(e.length) +
                    ", cost=" + std::to_string(e.cost) + ", feasible=" + (e.feasible ? "True" : "False") + ")";

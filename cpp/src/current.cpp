@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include "auvplan/detail/check.hpp"
@@ -41,6 +42,10 @@ Eigen::MatrixX2d CurrentField::velocity(const Eigen::Ref<const Eigen::MatrixXd>&
         out.row(k) = velocity(points(k, 0), points(k, 1), has_z ? points(k, 2) : 0.0, times(k)).transpose();
     return out;
 }
+
+double CurrentField::time_begin() const { return -std::numeric_limits<double>::infinity(); }
+
+double CurrentField::time_end() const { return std::numeric_limits<double>::infinity(); }
 
 // ---------------------------------------------------------------- UniformCurrentField
 
@@ -151,63 +156,6 @@ LambVortexField LambVortexField::random(const LambVortexOptions& options) {
 
 // ---------------------------------------------------------------- GridCurrentField
 
-namespace {
-
-void check_axis(const std::string& name, const Eigen::VectorXd& axis, Eigen::Index min_size) {
-    if (axis.size() < min_size)
-        detail::fail_argument(name + ".size", axis.size(), "needs at least " + std::to_string(min_size) + " entries");
-    for (Eigen::Index i = 0; i < axis.size(); ++i) {
-        if (!std::isfinite(axis(i)))
-            detail::fail_argument(name + "[" + std::to_string(i) + "]", axis(i), "must be finite");
-        if (i > 0 && !(axis(i) > axis(i - 1)))
-            detail::fail_argument(name + "[" + std::to_string(i) + "]", axis(i),
-                                  "axis must be strictly increasing (previous " + detail::to_text(axis(i - 1)) + ")");
-    }
-}
-
-void check_snapshot(const std::string& name, const Eigen::MatrixXd& m, Eigen::Index ny, Eigen::Index nx) {
-    if (m.rows() != ny || m.cols() != nx)
-        detail::fail_argument(name + ".shape", "(" + std::to_string(m.rows()) + "," + std::to_string(m.cols()) + ")",
-                              "must be (ny, nx) = (" + std::to_string(ny) + "," + std::to_string(nx) + ")");
-    for (Eigen::Index j = 0; j < m.rows(); ++j)
-        for (Eigen::Index i = 0; i < m.cols(); ++i)
-            if (std::isinf(m(j, i)))
-                detail::fail_argument(name + "[" + std::to_string(j) + "," + std::to_string(i) + "]", m(j, i),
-                                      "must be finite, or NaN where there is no water or no data");
-}
-
-/// The cell i and fraction of q on an increasing axis; false (q clamped) outside it. An evenly
-/// spaced axis (step > 0) is indexed directly instead of searched.
-inline bool locate(const Eigen::VectorXd& axis, double q, Eigen::Index& i, double& frac, double step = 0.0) {
-    const Eigen::Index n = axis.size();  // >= 2: a one-entry time axis is steady and never located
-    bool inside = true;
-    if (!(q >= axis(0))) { q = axis(0); inside = false; }            // also catches NaN
-    else if (q > axis(n - 1)) { q = axis(n - 1); inside = false; }
-    if (step > 0.0) {
-        i = std::min<Eigen::Index>(static_cast<Eigen::Index>((q - axis(0)) / step), n - 2);
-        // Round-off at a cell boundary: step to the cell that really holds q.
-        if (q < axis(i) && i > 0) --i;
-        else if (q > axis(i + 1) && i < n - 2) ++i;
-    } else {
-        const double* begin = axis.data();
-        const double* it = std::upper_bound(begin, begin + n, q);
-        i = std::clamp<Eigen::Index>((it - begin) - 1, 0, n - 2);
-    }
-    frac = (q - axis(i)) / (axis(i + 1) - axis(i));
-    return inside;
-}
-
-/// The spacing of an evenly spaced axis (to 1e-9 of a cell), 0 when uneven.
-double even_step(const Eigen::VectorXd& axis) {
-    const Eigen::Index n = axis.size();
-    const double step = (axis(n - 1) - axis(0)) / static_cast<double>(n - 1);
-    for (Eigen::Index k = 0; k < n; ++k)
-        if (std::abs(axis(k) - (axis(0) + step * static_cast<double>(k))) > 1e-9 * step) return 0.0;
-    return step;
-}
-
-}  // namespace
-
 GridCurrentField::GridCurrentField(Eigen::VectorXd x, Eigen::VectorXd y, Eigen::MatrixXd u, Eigen::MatrixXd v,
                                    OutOfDomain policy)
     : GridCurrentField(std::move(x), std::move(y), Eigen::VectorXd::Zero(1), std::vector<Eigen::MatrixXd>{std::move(u)},
@@ -220,72 +168,49 @@ GridCurrentField::GridCurrentField(Eigen::VectorXd x, Eigen::VectorXd y, Eigen::
 
 GridCurrentField::GridCurrentField(Eigen::VectorXd x, Eigen::VectorXd y, Eigen::VectorXd z, Eigen::VectorXd t,
                                    std::vector<Eigen::MatrixXd> u, std::vector<Eigen::MatrixXd> v, OutOfDomain policy)
-    : x_(std::move(x)), y_(std::move(y)), z_(std::move(z)), t_(std::move(t)), u_(std::move(u)), v_(std::move(v)),
-      policy_(policy) {
-    check_axis("x", x_, 2);
-    check_axis("y", y_, 2);
-    check_axis("z", z_, 1);
-    check_axis("t", t_, 1);
-    const auto nt = static_cast<std::size_t>(t_.size()), nz = static_cast<std::size_t>(z_.size());
-    const std::string shape = nz > 1 ? "t.size * z.size = " + std::to_string(nt * nz) : "t.size = " + std::to_string(nt);
-    if (u_.size() != nt * nz) detail::fail_argument("u.shape[0]", u_.size(), "must equal " + shape);
-    if (v_.size() != nt * nz) detail::fail_argument("v.shape[0]", v_.size(), "must equal " + shape);
-    for (std::size_t k = 0; k < nt * nz; ++k) {
-        check_snapshot(nt * nz > 1 ? "u[" + std::to_string(k) + "]" : "u", u_[k], y_.size(), x_.size());
-        check_snapshot(nt * nz > 1 ? "v[" + std::to_string(k) + "]" : "v", v_[k], y_.size(), x_.size());
-    }
-    x_step_ = even_step(x_);
-    y_step_ = even_step(y_);
-    const Eigen::Index nx = x_.size(), ny = y_.size();
-    uv_.resize(2 * nt * nz * static_cast<std::size_t>(nx * ny));
-    for (std::size_t k = 0; k < nt * nz; ++k)
-        for (Eigen::Index j = 0; j < ny; ++j)
-            for (Eigen::Index i = 0; i < nx; ++i) {
-                const std::size_t at = 2 * ((k * static_cast<std::size_t>(ny) + static_cast<std::size_t>(j)) *
-                                                static_cast<std::size_t>(nx) + static_cast<std::size_t>(i));
-                uv_[at] = u_[k](j, i);
-                uv_[at + 1] = v_[k](j, i);
-            }
+    : x_(std::move(x)), y_(std::move(y)), policy_(policy) {
+    detail::check_axis("x", x_, 2);
+    detail::check_axis("y", y_, 2);
+    values_ = detail::GriddedValues(x_.size(), y_.size(), std::move(z), std::move(t), u, v);
+    x_step_ = detail::even_step(x_);
+    y_step_ = detail::even_step(y_);
+}
+
+double GridCurrentField::time_begin() const {
+    return is_steady() ? -std::numeric_limits<double>::infinity() : values_.t()(0);
+}
+
+double GridCurrentField::time_end() const {
+    return is_steady() ? std::numeric_limits<double>::infinity() : values_.t()(values_.t().size() - 1);
 }
 
 void GridCurrentField::throw_outside(double x, double y, double t) const {
+    const Eigen::VectorXd& ts = values_.t();
     throw DomainError("GridCurrentField: point (x = " + detail::to_text(x) + ", y = " + detail::to_text(y) +
                       ", t = " + detail::to_text(t) + ") is outside the field's domain x in [" +
                       detail::to_text(x_(0)) + ", " + detail::to_text(x_(x_.size() - 1)) + "], y in [" +
                       detail::to_text(y_(0)) + ", " + detail::to_text(y_(y_.size() - 1)) + "], t in [" +
-                      detail::to_text(t_(0)) + ", " + detail::to_text(t_(t_.size() - 1)) + "]");
+                      detail::to_text(ts(0)) + ", " + detail::to_text(ts(ts.size() - 1)) + "] s");
 }
 
-Velocity2 GridCurrentField::velocity(double x, double y, double z, double t) const {
-    Eigen::Index i = 0, j = 0, n = 0, l = 0;
-    double fx = 0.0, fy = 0.0, ft = 0.0, fz = 0.0;
-    if (z_.size() > 1) locate(z_, z, l, fz);  // clamped to the levels
-    const bool in_x = locate(x_, x, i, fx, x_step_);
-    const bool in_y = locate(y_, y, j, fy, y_step_);
-    const bool in_t = t_.size() <= 1 || locate(t_, t, n, ft);  // a steady field has every time
+Velocity2 GridCurrentField::lookup(double x, double y, double z, double t, bool raise) const {
+    Eigen::Index i = 0, j = 0, n = 0;
+    double fx = 0.0, fy = 0.0, ft = 0.0;
+    const bool in_x = detail::locate_on_axis(x_, x, i, fx, x_step_);
+    const bool in_y = detail::locate_on_axis(y_, y, j, fy, y_step_);
+    const bool in_t = values_.time_bracket(t, n, ft);
     if (!(in_x && in_y && in_t)) {
         if (policy_ == OutOfDomain::Zero) return Velocity2::Zero();
-        if (policy_ == OutOfDomain::Error) throw_outside(x, y, t);
+        if (policy_ == OutOfDomain::Error) {
+            if (raise) throw_outside(x, y, t);
+            return Velocity2::Constant(std::numeric_limits<double>::quiet_NaN());
+        }
     }
-    // u and v interleaved per node, snapshot by snapshot: a cell's four corners are two runs
-    // of four doubles.
-    const Eigen::Index nx = x_.size(), ny = y_.size();
-    auto bilinear = [&](Eigen::Index snapshot) {
-        const double* lo = uv_.data() + 2 * ((snapshot * ny + j) * nx + i);
-        const double* hi = lo + 2 * nx;
-        const double gx = 1.0 - fx, gy = 1.0 - fy;
-        return Velocity2((lo[0] * gx + lo[2] * fx) * gy + (hi[0] * gx + hi[2] * fx) * fy,
-                         (lo[1] * gx + lo[3] * fx) * gy + (hi[1] * gx + hi[3] * fx) * fy);
-    };
-    const Eigen::Index nz = z_.size();
-    auto at_depth = [&](Eigen::Index time) {
-        Velocity2 c = bilinear(time * nz + l);
-        if (fz > 0.0) c = (1.0 - fz) * c + fz * bilinear(time * nz + l + 1);
-        return c;
-    };
-    Velocity2 c = at_depth(n);
-    if (ft > 0.0) c = (1.0 - ft) * c + ft * at_depth(n + 1);
-    return c;
+    return values_.at(i, j, fx, fy, z, n, ft);
 }
+
+Velocity2 GridCurrentField::velocity(double x, double y, double z, double t) const { return lookup(x, y, z, t, true); }
+
+Velocity2 GridCurrentField::sample(double x, double y, double z, double t) const { return lookup(x, y, z, t, false); }
 
 }  // namespace auvplan

@@ -102,17 +102,38 @@ PathCost evaluate(const Eigen::Ref<const Eigen::MatrixX3d>& points, const Curren
     // uses length / V.
     bool reachable = true;
     const bool steady = field.is_steady();
+    // Fields with land or no-data gaps are read at every sample too, not only at the segments'
+    // midpoints, so that no sample of a feasible path is on land (under either cost model).
+    const bool check_samples = field.has_gaps();
+    auto note_no_data = [&](const Eigen::Vector3d& p, double when) {
+        reachable = false;
+        out.violations.current = std::max(out.violations.current, V);  // forbidden: as if beaten by V
+        if (!out.crosses_no_data()) {
+            out.no_data_at = p;
+            out.no_data_time = when;
+        }
+    };
+    auto check_sample = [&](Eigen::Index k, double when) {
+        const Eigen::Vector3d p = points.row(k).transpose();
+        if (!field.sample(p.x(), p.y(), p.z(), when).allFinite()) note_no_data(p, when);
+    };
     double t = options.start_time, t_eff = options.start_time, s_prev = V;
     time(0) = effective_time(0) = t;
+    if (check_samples) check_sample(0, t_eff);
     for (Eigen::Index k = 0; k + 1 < m; ++k) {
         const double dl = seg_length(k);
         if (!physical) {
+            if (check_samples) {
+                const Eigen::Vector3d mid = 0.5 * (points.row(k) + points.row(k + 1)).transpose();
+                const double t_mid = t_eff + 0.5 * dl / V;
+                if (!field.sample(mid.x(), mid.y(), mid.z(), t_mid).allFinite()) note_no_data(mid, t_mid);
+            }
             t += dl / V;
-            t_eff = t;
+            t_eff += dl / V;
         } else {
             const Eigen::Vector3d mid = 0.5 * (points.row(k) + points.row(k + 1)).transpose();
             const double t_mid = steady ? t_eff : t_eff + 0.5 * dl / s_prev;
-            const Velocity2 c = field.velocity(mid.x(), mid.y(), mid.z(), t_mid);
+            const Velocity2 c = field.sample(mid.x(), mid.y(), mid.z(), t_mid);
             const Eigen::Vector3d d = seg_dir.row(k).transpose();
             const double s = ground_speed(d, c, V);
             if (s > 0.0) {
@@ -123,14 +144,15 @@ PathCost evaluate(const Eigen::Ref<const Eigen::MatrixX3d>& points, const Curren
                 reachable = false;
                 // A non-finite current is land or missing data: forbidden, as if it beat the
                 // vehicle by its own speed.
-                const double shortfall = c.allFinite() ? current_shortfall(d, c, V) : V;
-                out.violations.current = std::max(out.violations.current, shortfall);
+                if (c.allFinite()) out.violations.current = std::max(out.violations.current, current_shortfall(d, c, V));
+                else note_no_data(mid, t_mid);
                 t = kInf;
                 t_eff += dl / (kUnreachableSpeedFraction * V);
                 s_prev = kUnreachableSpeedFraction * V;
             }
         }
-        time(k + 1) = t;
+        if (check_samples) check_sample(k + 1, t_eff);
+        time(k + 1) = reachable ? t : kInf;
         effective_time(k + 1) = t_eff;
     }
 
@@ -165,7 +187,7 @@ PathCost evaluate(const Eigen::Ref<const Eigen::MatrixX3d>& points, const Curren
             d = (seg_dir.row(k - 1) + seg_dir.row(k)).transpose();
             d = d.norm() > 1e-12 ? Eigen::Vector3d(d.normalized()) : Eigen::Vector3d(seg_dir.row(k).transpose());
         }
-        const Velocity2 c = read_current ? field.velocity(points(k, 0), points(k, 1), points(k, 2), effective_time(k))
+        const Velocity2 c = read_current ? field.sample(points(k, 0), points(k, 1), points(k, 2), effective_time(k))
                                          : Velocity2::Zero();
         const Eigen::Vector3d c3(c.x(), c.y(), 0.0);
         Eigen::Vector3d ground, water, body;  // body: the vector whose yaw and pitch are checked
@@ -225,7 +247,9 @@ PathCost evaluate(const Eigen::Ref<const Eigen::MatrixX3d>& points, const Curren
     } else {
         if (check_surge) viol.surge = std::max(0.0, max_surge - vehicle.surge_max);
         if (check_sway) viol.sway = std::max(0.0, max_sway - vehicle.sway_max);
-        penalty += options.weight_surge * viol.surge + options.weight_sway * viol.sway;
+        // Land and no data are forbidden under either model.
+        penalty += options.weight_surge * viol.surge + options.weight_sway * viol.sway +
+                   options.weight_current * viol.current;
     }
     out.travel_time = reachable ? t - options.start_time : kInf;
     out.cost = (t_eff - options.start_time) + penalty;

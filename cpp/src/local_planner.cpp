@@ -8,6 +8,7 @@
 
 #include "auvplan/detail/check.hpp"
 #include "auvplan/detail/random.hpp"
+#include "auvplan/error.hpp"
 #include "auvplan/units.hpp"
 
 namespace auvplan {
@@ -112,6 +113,11 @@ LocalPath LocalPathPlanner::plan(const Eigen::Vector3d& start, const Eigen::Vect
     const auto clock_start = std::chrono::steady_clock::now();
     const LocalPathOptions& o = options_;
     const LocalPathProblem problem(start, goal, field, vehicle, o.problem);
+    const double t0 = o.problem.cost.start_time;
+    if (field.policy() == OutOfDomain::Error && (t0 < field.time_begin() || t0 > field.time_end()))
+        throw DomainError("the leg starts at t = " + detail::to_text(t0) + " s, outside the current data's times [" +
+                          detail::to_text(field.time_begin()) + ", " + detail::to_text(field.time_end()) +
+                          "] s (out_of_domain = 'clamp' holds the nearest snapshot instead)");
     const int d = problem.dimension();
     LocalPath out;
     out.seed = o.settings.foa.seed;
@@ -230,6 +236,17 @@ LocalPath LocalPathPlanner::plan(const Eigen::Vector3d& start, const Eigen::Vect
     } else if (std::isfinite(out.travel_time)) {
         out.status = LocalPathStatus::LimitsViolated;
         out.message = "the best path found breaks the vehicle's limits: " + describe_violations(out.violations);
+    } else if (e.crosses_no_data()) {
+        out.status = LocalPathStatus::Unreachable;
+        const bool past_times = e.no_data_time > field.time_end() || e.no_data_time < field.time_begin();
+        if (past_times && field.policy() == OutOfDomain::Error)
+            throw DomainError("the leg runs past the current data's times: its best path reaches t = " +
+                              detail::to_text(e.no_data_time) + " s at (x = " + detail::to_text(e.no_data_at.x()) +
+                              ", y = " + detail::to_text(e.no_data_at.y()) + ") but the data cover t in [" +
+                              detail::to_text(field.time_begin()) + ", " + detail::to_text(field.time_end()) +
+                              "] s (out_of_domain = 'clamp' holds the nearest snapshot instead)");
+        out.message = "no path found that stays in the water: the best one crosses land or has no data at (x = " +
+                      detail::to_text(e.no_data_at.x()) + ", y = " + detail::to_text(e.no_data_at.y()) + ")";
     } else {
         out.status = LocalPathStatus::Unreachable;
         out.message = reference_message.empty()

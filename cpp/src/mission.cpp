@@ -51,6 +51,7 @@ MissionSupervisor::MissionSupervisor(const OperatingGraph& graph, const CurrentF
     report_.battery_time = battery_time;
     report_.policy = options_.policy;
     report_.visited = {start};
+    require_data_times(field_, battery_time, "planning_field");
     edge_times_ = expected_edge_times(graph_, vehicle_, options_.edge_cost_model, &field_);
     // At the start nothing is lost by not setting out: the reserve is kept strictly.
     const Route route = plan_from(start, battery_time, /*may_spend_margins=*/false);
@@ -160,6 +161,7 @@ void MissionSupervisor::report_leg(double measured_time) {
     leg.path = next_path_.points;
     report_.legs.push_back(std::move(leg));
     has_path_ = false;
+    note_past_data(clock_, clock_ + measured_time, from, to);
     clock_ += measured_time;
     removed_.push_back(graph_.edge_index(from, to));
     current_ = to;
@@ -171,7 +173,9 @@ void MissionSupervisor::report_leg(double measured_time) {
                                                     ? "the battery ran out on the leg " + std::to_string(from) + " -> " +
                                                           std::to_string(to)
                                                     : "the leg " + std::to_string(from) + " -> " + std::to_string(to) +
-                                                          " could not be flown: the current beats the vehicle");
+                                                          " could not be flown: " +
+                                                          (next_path_.message.empty() ? "the current beats the vehicle"
+                                                                                      : next_path_.message));
         return;
     }
     if (current_ == target_ && next_ + 1 == route_.size()) {
@@ -199,6 +203,29 @@ void MissionSupervisor::report_leg(double measured_time) {
                detail::to_text(remaining()) + " s less the " + detail::to_text(reserve_kept()) + " s reserve");
     else if (early_ >= options_.early_gain && early_ > 0.0)
         replan("legs came in " + detail::to_text(early_) + " s early: time to buy more nodes");
+}
+
+void MissionSupervisor::require_data_times(const CurrentField& field, double battery_time, const char* which) {
+    // Under OutOfDomain::Error a mission that may run past the data is refused before it
+    // starts, not half-way through a leg.
+    if (field.policy() != OutOfDomain::Error) return;
+    if (0.0 < field.time_begin() || battery_time > field.time_end())
+        throw DomainError(std::string(which) + ": the mission runs from t = 0 to t = " + detail::to_text(battery_time) +
+                          " s (the battery time) but the current data cover t in [" +
+                          detail::to_text(field.time_begin()) + ", " + detail::to_text(field.time_end()) +
+                          "] s; shorten the battery, move the data's time origin, or read the data with "
+                          "out_of_domain = 'clamp' (the nearest snapshot is then used, and the report says so)");
+}
+
+void MissionSupervisor::note_past_data(double leg_start, double leg_end, int from, int to) {
+    const double end = field_.time_end();
+    if (past_data_noted_ || field_.policy() == OutOfDomain::Error || !(leg_end > end)) return;
+    past_data_noted_ = true;
+    report_.warnings.push_back("the current data end at t = " + detail::to_text(end) + " s; from t = " +
+                               detail::to_text(std::max(leg_start, end)) + " s (the leg " + std::to_string(from) +
+                               " -> " + std::to_string(to) + ") the mission was planned in the field's " +
+                               (field_.policy() == OutOfDomain::Zero ? "still water (out_of_domain = 'zero')"
+                                                                     : "last snapshot (out_of_domain = 'clamp')"));
 }
 
 void MissionSupervisor::replan(const std::string& reason) {
@@ -238,6 +265,7 @@ MissionReport MissionSupervisor::report() const {
 }
 
 MissionReport MissionSupervisor::run(const CurrentField& truth) {
+    require_data_times(truth, report_.battery_time, "truth");
     while (!done()) {
         const LocalPath& path = plan_next_leg();
         PathCostOptions flown = options_.path.problem.cost;

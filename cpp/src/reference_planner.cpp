@@ -36,7 +36,7 @@ struct MovePricer {
         double t = t0;
         for (int k = 0; k < n; ++k) {
             const Eigen::Vector2d mid = a + delta * ((k + 0.5) / n);
-            const double s = ground_speed(d, field.velocity(mid.x(), mid.y(), depth, t), speed);
+            const double s = ground_speed(d, field.sample(mid.x(), mid.y(), depth, t), speed);
             if (!(s > 0.0)) return kInf;
             t += dl3 / n / s;
         }

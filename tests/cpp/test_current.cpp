@@ -210,3 +210,32 @@ TEST(Grid, DepthLevelsAreInterpolatedAtTheVehiclesDepth) {
     EXPECT_NEAR(g.velocity(50, 50, 125, 25).y(), 1.5, 1e-12);
     EXPECT_NEAR(g.velocity(50, 50, 125, 25).x(), 12.5, 1e-12);
 }
+
+TEST(Grid, LandIsTheNearestNodeAndNearCoastsOnlyWetCornersCount) {
+    // 1 km grid, land at node x = 2000, y = 2000; u = x / 1000 elsewhere.
+    Eigen::VectorXd x = Eigen::VectorXd::LinSpaced(5, 0.0, 4000.0), y = x;
+    Eigen::MatrixXd u(5, 5), v = Eigen::MatrixXd::Zero(5, 5);
+    for (int j = 0; j < 5; ++j)
+        for (int i = 0; i < 5; ++i) u(j, i) = i;
+    u(2, 2) = std::nan("");
+    const GridCurrentField g(x, y, u, v);
+    EXPECT_TRUE(g.has_gaps());
+    EXPECT_TRUE(std::isnan(g.velocity(2000, 2000, 0, 0).x()));
+    EXPECT_TRUE(std::isnan(g.velocity(2400, 1600, 0, 0).x()));
+    // Nearer the wet node (3000, 2000): the cell's wet corners (3000, 2000) = 3, (2000, 3000) = 2 and
+    // (3000, 3000) = 3, their bilinear weights renormalised.
+    const double fx = 0.6, fy = 0.2;
+    const double w10 = fx * (1 - fy), w01 = (1 - fx) * fy, w11 = fx * fy;
+    EXPECT_NEAR(g.velocity(2600, 2200, 0, 0).x(), (3 * w10 + 2 * w01 + 3 * w11) / (w10 + w01 + w11), 1e-12);
+    // Cells with four wet corners are untouched.
+    EXPECT_NEAR(g.velocity(500, 3500, 0, 0).x(), 0.5, 1e-12);
+}
+
+TEST(Grid, ErrorPolicyIsNoDataForThePlanners) {
+    Eigen::VectorXd x = Eigen::VectorXd::LinSpaced(3, 0.0, 2000.0), y = x;
+    const GridCurrentField g(x, y, Eigen::MatrixXd::Zero(3, 3), Eigen::MatrixXd::Zero(3, 3), OutOfDomain::Error);
+    EXPECT_THROW(g.velocity(-5, 1, 0, 0), DomainError);
+    EXPECT_TRUE(std::isnan(g.sample(-5, 1, 0, 0).x()));
+    EXPECT_TRUE(g.has_gaps());
+    EXPECT_FALSE(GridCurrentField(x, y, Eigen::MatrixXd::Zero(3, 3), Eigen::MatrixXd::Zero(3, 3)).has_gaps());
+}

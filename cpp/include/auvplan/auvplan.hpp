@@ -2,6 +2,7 @@
 // Everything public in one include.
 #include "auvplan/bspline.hpp"
 #include "auvplan/current.hpp"
+#include "auvplan/curvilinear_current.hpp"
 #include "auvplan/error.hpp"
 #include "auvplan/firefly.hpp"
 #include "auvplan/graph.hpp"

@@ -7,10 +7,22 @@
 
 #include <Eigen/Core>
 
+#include "auvplan/detail/gridded_values.hpp"
+
 namespace auvplan {
 
 /// Horizontal current (u, v) in m/s.
 using Velocity2 = Eigen::Vector2d;
+
+/// What a gridded field does outside its data (space and time alike; depth is always clamped).
+enum class OutOfDomain {
+    Clamp,  ///< the value at the nearest point of the domain
+    Zero,   ///< no current
+    /// No data: velocity() throws auvplan::DomainError naming the point, its time and the
+    /// domain; the planners' sample() reads it as NaN, so a path that leaves the data is
+    /// forbidden like land, and a leg or mission that runs past the data's times is an error.
+    Error,
+};
 
 /// A 2D (depth-independent) current field, possibly time-varying.
 class CurrentField {
@@ -22,6 +34,19 @@ public:
 
     /// True when the field does not depend on time (lets callers skip time bookkeeping).
     virtual bool is_steady() const { return true; }
+
+    /// The planners' lookup: velocity(), except that where the field has no data (outside it
+    /// under OutOfDomain::Error) it is NaN instead of an exception. NaN means land or no data,
+    /// which the planners treat as forbidden, never as still water.
+    virtual Velocity2 sample(double x, double y, double z, double t) const { return velocity(x, y, z, t); }
+    /// True when sample() can be NaN somewhere (land, missing data, no data outside the field):
+    /// path evaluation then checks every sample as well as every segment.
+    virtual bool has_gaps() const { return false; }
+    /// What the field does outside its data (analytic fields have data everywhere: Clamp).
+    virtual OutOfDomain policy() const { return OutOfDomain::Clamp; }
+    /// The first and last time the field has data for (s): ±inf for steady or analytic fields.
+    virtual double time_begin() const;
+    virtual double time_end() const;
 
     /// Batch form: points (m,2) or (m,3), one time for all; returns (m,2) rows (u, v).
     Eigen::MatrixX2d velocity(const Eigen::Ref<const Eigen::MatrixXd>& points, double t = 0.0) const;
@@ -89,21 +114,16 @@ private:
     Eigen::VectorXd radii_, circulations_;
 };
 
-/// What a gridded field returns outside its axes (space and time alike).
-enum class OutOfDomain {
-    Clamp,  ///< the value at the nearest point of the domain (default)
-    Zero,   ///< no current
-    Error,  ///< throw auvplan::DomainError
-};
-
 /// A current map on rectilinear axes: bilinear in (x, y), linear in depth z between levels and
 /// in t between snapshots. Axes must be strictly increasing and finite. Values are finite, or NaN
-/// where there is no water (land, below the sea floor) or no data: the current there is NaN and
-/// the planners treat it as forbidden, never as still water; a cell with a NaN corner is NaN. With
-/// one snapshot the field is steady; with one level it is the same at every depth. Above the
-/// first level and below the last the nearest level is used (whatever the out-of-domain policy,
-/// which applies to x, y and t). u and v are stored as snapshots of (ny, nx) matrices: row j is
-/// y[j], column i is x[i]; snapshot k * nz + l is time t[k] at depth z[l].
+/// where there is no water (land, below the sea floor) or no data. Near NaN nodes the field
+/// follows the data's own land (detail/gridded_values.hpp): a point is land (NaN) exactly when
+/// its nearest grid node is, and otherwise its current comes from the wet corners of its cell
+/// only; the planners treat NaN as forbidden, never as still water. With one snapshot the
+/// field is steady; with one level it is the same at every depth. Above the first level and
+/// below the last the nearest level is used (whatever the out-of-domain policy, which applies
+/// to x, y and t). u and v are stored as snapshots of (ny, nx) matrices: row j is y[j], column
+/// i is x[i]; snapshot k * nz + l is time t[k] at depth z[l].
 class GridCurrentField final : public CurrentField {
 public:
     /// Steady: u, v are (ny, nx).
@@ -121,25 +141,27 @@ public:
 
     using CurrentField::velocity;
     Velocity2 velocity(double x, double y, double z, double t) const override;
-    bool is_steady() const override { return t_.size() <= 1; }
+    Velocity2 sample(double x, double y, double z, double t) const override;
+    bool is_steady() const override { return values_.t().size() <= 1; }
+    bool has_gaps() const override { return values_.has_nan() || policy_ == OutOfDomain::Error; }
+    OutOfDomain policy() const override { return policy_; }
+    double time_begin() const override;
+    double time_end() const override;
 
     const Eigen::VectorXd& x() const { return x_; }
     const Eigen::VectorXd& y() const { return y_; }
-    const Eigen::VectorXd& z() const { return z_; }
-    const Eigen::VectorXd& t() const { return t_; }
-    const std::vector<Eigen::MatrixXd>& u() const { return u_; }
-    const std::vector<Eigen::MatrixXd>& v() const { return v_; }
-    OutOfDomain policy() const { return policy_; }
+    const Eigen::VectorXd& z() const { return values_.z(); }
+    const Eigen::VectorXd& t() const { return values_.t(); }
 
 private:
+    Velocity2 lookup(double x, double y, double z, double t, bool raise) const;
     /// The OutOfDomain::Error exception, out of the lookup's hot path.
     [[noreturn, gnu::cold, gnu::noinline]] void throw_outside(double x, double y, double t) const;
 
-    Eigen::VectorXd x_, y_, z_, t_;
-    std::vector<Eigen::MatrixXd> u_, v_;
+    Eigen::VectorXd x_, y_;
     OutOfDomain policy_;
     double x_step_ = 0.0, y_step_ = 0.0;  ///< the spacing of an evenly spaced axis, 0 otherwise
-    std::vector<double> uv_;              ///< (t, z, y, x, {u, v}) contiguous: the lookup's layout
+    detail::GriddedValues values_;        ///< the lookup's layout and its land rule
 };
 
 }  // namespace auvplan

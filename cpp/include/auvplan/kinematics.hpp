@@ -1,5 +1,7 @@
 #pragma once
 // Path evaluation (eq. 5-7): the state along a sampled path and its cost C_℘ under a cost model.
+#include <cmath>
+#include <limits>
 #include <string>
 
 #include <Eigen/Core>
@@ -43,7 +45,8 @@ struct Violations {
     double pitch = 0.0;     ///< max(0, |θ| - θ_max)
     double yaw_rate = 0.0;  ///< max(0, |ψ̇| - ψ̇_max)
     double crab = 0.0;      ///< max(0, |heading - track| - crab_max), physical model
-    double current = 0.0;   ///< how far the current beats the vehicle on some segment (m/s), physical model
+    double current = 0.0;   ///< how far the current beats the vehicle on some segment (m/s, physical
+                            ///< model); the vehicle's speed where there is no water or no data (either model)
 
     double total() const { return surge + sway + pitch + yaw_rate + crab + current; }
 };
@@ -67,6 +70,12 @@ struct PathCost {
     double cost = 0.0;         ///< C_℘ = T_℘ + Σ ε·violation (finite even when unreachable)
     Violations violations;
     bool feasible = true;      ///< reachable and every checked limit satisfied
+    /// The first place along the path (a sample or a segment's midpoint) where the field has no
+    /// water or no data (land, below the sea floor, outside the data or its times), and the time
+    /// it is reached (s): NaN when there is none. Such a path is unreachable.
+    Eigen::Vector3d no_data_at = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
+    double no_data_time = std::numeric_limits<double>::quiet_NaN();
+    bool crosses_no_data() const { return !std::isnan(no_data_time); }
 };
 
 struct PathEvaluation : PathCost {

@@ -95,6 +95,9 @@ struct MissionReport {
     double compute_time = 0.0;        ///< s, both
     double mission_cost = 0.0;      ///< eq. 8 on the flown time plus Σ compute time
     double score = 0.0;             ///< the scores of the distinct nodes visited
+    /// What the operator should know about the plan's inputs: e.g. that the mission ran past the
+    /// current data's last time and the field held its last snapshot (out_of_domain = 'clamp').
+    std::vector<std::string> warnings;
 };
 
 class MissionSupervisor {
@@ -122,6 +125,10 @@ public:
 
 private:
     void replan(const std::string& reason);
+    /// Under OutOfDomain::Error, a DomainError when [0, battery_time] is not inside the data's times.
+    static void require_data_times(const CurrentField& field, double battery_time, const char* which);
+    /// A warning, once, when a leg ran past the planning field's last time (clamp or zero policy).
+    void note_past_data(double leg_start, double leg_end, int from, int to);
     /// A route from `node` to the target in `time_left` (less the reserve under the reserve
     /// policy), flown edges removed, visited nodes collected, expected times scaled by the learnt
     /// forecast factor; when nothing fits and may_spend_margins, the reserve and then the factor
@@ -156,6 +163,7 @@ private:
     double last_budget_ = 0.0;    ///< the budget the last plan was given (s)
     bool has_path_ = false;
     bool finished_ = false;
+    bool past_data_noted_ = false;
     LocalPath next_path_;
     MissionReport report_;
 };

@@ -1,0 +1,73 @@
+#pragma once
+// A current map on the data's own grid, read where the data are: a curvilinear (or projected,
+// or lon/lat) grid whose nodes sit at given positions in the local frame. Ocean models store
+// currents on such grids (ROMS and CROCO on orthogonal curvilinear grids, NEMO on ORCA grids,
+// polar models on stereographic planes, Copernicus and HYCOM on lon/lat); resampling them onto
+// a regular x/y grid interpolates twice, erodes coasts and loses accuracy, so the field keeps
+// the native nodes and inverts their bilinear map at every lookup.
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "auvplan/current.hpp"
+#include "auvplan/detail/gridded_values.hpp"
+
+namespace auvplan {
+
+/// A current on an (ny, nx) logical grid of nodes at positions (px, py) (m, local frame): a
+/// point's grid position (i + a, j + b) is found by inverting the bilinear map of the cell that
+/// holds it (Newton on the cell's four corners), then the values are bilinear in (a, b) with the
+/// land rule of GridCurrentField (a point is land exactly when its nearest node in grid-index
+/// space is; wet corners only otherwise), linear in depth and time. Velocities are in the
+/// frame's components (u along x, v along y). Cells with a non-finite corner position hold no
+/// point. Outside every cell, and past the time axis, the policy applies: Clamp takes the
+/// nearest point of the grid (and the nearest time), Zero still water, Error no data (NaN for
+/// the planners, DomainError from velocity()).
+class CurvilinearCurrentField final : public CurrentField {
+public:
+    /// px, py (ny, nx) node positions (m); z (nz) depth levels (m, positive down); t (nt) times
+    /// (s); u, v hold nt * nz snapshots of (ny, nx), snapshot k * nz + l at t[k] and z[l].
+    CurvilinearCurrentField(Eigen::MatrixXd px, Eigen::MatrixXd py, Eigen::VectorXd z, Eigen::VectorXd t,
+                            const std::vector<Eigen::MatrixXd>& u, const std::vector<Eigen::MatrixXd>& v,
+                            OutOfDomain policy = OutOfDomain::Error);
+
+    using CurrentField::velocity;
+    Velocity2 velocity(double x, double y, double z, double t) const override;
+    Velocity2 sample(double x, double y, double z, double t) const override;
+    bool is_steady() const override { return values_.t().size() <= 1; }
+    bool has_gaps() const override { return values_.has_nan() || policy_ == OutOfDomain::Error; }
+    OutOfDomain policy() const override { return policy_; }
+    double time_begin() const override;
+    double time_end() const override;
+
+    /// The grid position (i + a, j + b) of (x, y): false when no cell holds the point (then the
+    /// position is that of the nearest point of the grid).
+    bool grid_position(double x, double y, double& gi, double& gj) const;
+
+    const Eigen::MatrixXd& px() const { return px_; }
+    const Eigen::MatrixXd& py() const { return py_; }
+    const Eigen::VectorXd& z() const { return values_.z(); }
+    const Eigen::VectorXd& t() const { return values_.t(); }
+
+private:
+    Velocity2 lookup(double x, double y, double z, double t, bool raise) const;
+    /// Inverts cell (i, j)'s bilinear map at (x, y); false when the point is outside the cell
+    /// (a, b are then the unclamped Newton solution, or NaN when it did not converge).
+    bool invert_cell(Eigen::Index i, Eigen::Index j, double x, double y, double& a, double& b) const;
+    /// The grid position of (x, y) when a cell holds it.
+    bool find_cell(double x, double y, double& gi, double& gj) const;
+    /// The nearest point of the grid to (x, y) that no cell holds: its cell and fractions.
+    void nearest_cell(double x, double y, Eigen::Index& i, Eigen::Index& j, double& a, double& b) const;
+    [[noreturn, gnu::cold, gnu::noinline]] void throw_outside(double x, double y, double t, bool in_space) const;
+
+    Eigen::MatrixXd px_, py_;
+    OutOfDomain policy_;
+    detail::GriddedValues values_;
+    // Cell lookup: a regular lattice of buckets over the grid's bounding box, each listing the
+    // cells whose bounding boxes overlap it (compressed rows: cells_[start_[b] .. start_[b+1])).
+    double x0_ = 0.0, y0_ = 0.0, bucket_ = 1.0;
+    Eigen::Index nbx_ = 1, nby_ = 1;
+    std::vector<int> start_, cells_;
+};
+
+}  // namespace auvplan
