@@ -39,7 +39,14 @@ class Vehicle:
 class CurrentField:
     @property
     def is_steady(self) -> bool: ...
+    @property
+    def has_gaps(self) -> bool: ...
+    @property
+    def time_span(self) -> tuple[float, float]: ...
+    @property
+    def out_of_domain(self) -> str: ...
     def velocity(self, points: ArrayLike, t: Union[float, ArrayLike] = 0.0) -> FloatArray: ...
+    def sample(self, points: ArrayLike, t: Union[float, ArrayLike] = 0.0) -> FloatArray: ...
 
 class UniformCurrentField(CurrentField):
     u: float
@@ -71,7 +78,6 @@ class GridCurrentField(CurrentField):
     y: FloatArray
     z: FloatArray
     t: FloatArray
-    out_of_domain: str
     def __init__(
         self,
         x: ArrayLike,
@@ -83,6 +89,24 @@ class GridCurrentField(CurrentField):
         z: Optional[ArrayLike] = None,
         out_of_domain: str = "clamp",
     ) -> None: ...
+
+class CurvilinearCurrentField(CurrentField):
+    px: FloatArray
+    py: FloatArray
+    z: FloatArray
+    t: FloatArray
+    def __init__(
+        self,
+        px: ArrayLike,
+        py: ArrayLike,
+        u: ArrayLike,
+        v: ArrayLike,
+        t: Optional[ArrayLike] = None,
+        *,
+        z: Optional[ArrayLike] = None,
+        out_of_domain: str = "error",
+    ) -> None: ...
+    def grid_position(self, points: ArrayLike) -> FloatArray: ...
 
 EdgeTimes = Union[ArrayLike, Callable[[int, int], float]]
 
@@ -133,6 +157,8 @@ class PathCost:
     cost: float
     feasible: bool
     violations: dict[str, float]
+    no_data_at: FloatArray
+    no_data_time: float
 
 class PathEvaluation(PathCost):
     states: PathStates
@@ -452,6 +478,7 @@ class MissionReport:
     compute_time: float
     mission_cost: float
     score: float
+    warnings: list[str]
 
 class MissionSupervisor:
     current_node: int

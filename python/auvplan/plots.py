@@ -64,6 +64,8 @@ def plot_field(
     if extent is None:
         if isinstance(field, _core.GridCurrentField):
             extent = (field.x[0], field.x[-1], field.y[0], field.y[-1])
+        elif isinstance(field, _core.CurvilinearCurrentField):
+            extent = (field.px.min(), field.px.max(), field.py.min(), field.py.max())
         elif tracks:
             allp = np.vstack([p[:, :2] for p in tracks])
             lo, hi = allp.min(0), allp.max(0)
@@ -80,7 +82,7 @@ def plot_field(
     ax = ax if ax is not None else fig.axes[0]
     xs, ys = np.linspace(x0, x1, resolution), np.linspace(y0, y1, resolution)
     gx, gy = np.meshgrid(xs, ys)
-    uv = field.velocity(np.column_stack([gx.ravel(), gy.ravel()]), t=t)
+    uv = field.sample(np.column_stack([gx.ravel(), gy.ravel()]), t=t)  # NaN (blank) on land and off the data
     u, v = uv[:, 0].reshape(gx.shape), uv[:, 1].reshape(gx.shape)
     speed = np.hypot(u, v)
     if kind == "quiver":

@@ -46,8 +46,15 @@ def lonlat_of(x, y):
     return inv.transform(x, y)
 
 
+def axes(field, n=41):
+    """A regular field's axes, or a 41 x 41 lattice over a native grid's bounding box."""
+    if isinstance(field, ap.GridCurrentField):
+        return field.x, field.y
+    return (np.linspace(field.px.min(), field.px.max(), n), np.linspace(field.py.min(), field.py.max(), n))
+
+
 def nodes(field, depth=0.0):
-    gx, gy = np.meshgrid(field.x, field.y)
+    gx, gy = np.meshgrid(*axes(field))
     return np.column_stack([gx.ravel(), gy.ravel(), np.full(gx.size, depth)])
 
 
@@ -80,17 +87,26 @@ def test_copernicus_layout_reads_back_the_field(tmp_path):
     np.testing.assert_allclose(field.t, [0.0, DAY])
     for depth, t in ((0.494, 0.0), (10.0, DAY), (30.0, 0.5 * DAY)):
         p = nodes(field, depth)
-        got = field.velocity(p, t)
+        got = field.sample(p, t)
         lon, lat = lonlat_of(p[:, 0], p[:, 1])
         ue, vn = east_north(np.asarray(lon), np.asarray(lat), depth, t)
         ex, ey = in_frame(np.asarray(lon), np.asarray(lat), ue, vn)
         water = np.isfinite(got[:, 0])
         assert water.mean() > 0.8
-        np.testing.assert_allclose(got[water, 0], ex[water], rtol=2e-6, atol=2e-7)
-        np.testing.assert_allclose(got[water, 1], ey[water], rtol=2e-6, atol=2e-7)
+        # Cells with a land corner take their current from the wet corners only; elsewhere the
+        # field is the data's bilinear interpolation.
+        open_water = water & ~((np.asarray(lon) > -5.0 + 0.1 * 16) & (np.asarray(lat) > 43.0 + 0.1 * 16))
+        np.testing.assert_allclose(got[open_water, 0], ex[open_water], rtol=1e-4, atol=5e-6)
+        np.testing.assert_allclose(got[open_water, 1], ey[open_water], rtol=1e-4, atol=5e-6)
+        # The land corner's own cells (nearest node on land) are land; a point is never land
+        # inside a cell whose corners are all wet.
+        lon_a, lat_a = np.asarray(lon), np.asarray(lat)
+        assert np.all(np.isnan(got[(lon_a > -5.0 + 0.1 * 16.5 + 1e-3) & (lat_a > 43.0 + 0.1 * 16.5 + 1e-3), 0]))
+        in_data = (lon_a > -5.0 + 1e-3) & (lon_a < -3.0 - 1e-3) & (lat_a > 43.0 + 1e-3) & (lat_a < 45.0 - 1e-3)
+        assert np.all(water[in_data & ((lon_a < -5.0 + 0.1 * 16 - 1e-3) | (lat_a < 43.0 + 0.1 * 16 - 1e-3))])
         # The land corner is NaN, not still water, and no leg into it can be flown.
         assert np.all(np.isnan(got[~water, 0]))
-    land = nodes(field)[np.isnan(field.velocity(nodes(field), 0.0)[:, 0])]
+    land = nodes(field)[np.isnan(field.sample(nodes(field), 0.0)[:, 0])]
     corner = land[np.argmax(land[:, 0] + land[:, 1])]  # deep in the land, the north-east corner
     assert ap.straight_leg_time([0.0, 0.0, 0.0], corner, field, 2.8) == math.inf
 
@@ -99,13 +115,13 @@ def test_the_planners_avoid_land(tmp_path):
     field = ap.currents.from_dataset(copernicus(tmp_path), origin=ORIGIN)
     # A leg from the south-west to the north-east corner region's edge: the straight leg crosses
     # land, the planned path goes round it (or says it cannot).
-    xs, ys = field.x, field.y
+    xs, ys = axes(field)
     start = [xs[2], ys[-6], 5.0]
     goal = [xs[-6], ys[-2], 5.0]
     leg = ap.plan_local_path(start, goal, field, ap.Vehicle.paper(), seed=1)
     assert leg.status in ("feasible", "limits_violated", "unreachable")
     if leg.status != "unreachable":
-        assert np.all(np.isfinite(field.velocity(leg.points, 0.0)))
+        assert np.all(np.isfinite(field.sample(leg.points, 0.0)))
 
 
 def hycom_field(lon, lat, depth):
@@ -136,7 +152,7 @@ def test_hycom_packed_shorts_and_the_longitude_wrap(tmp_path):
     field = ap.currents.from_dataset(path, origin=(44.0, 0.0))
     for d in (0.0, 20.0, 7.5):
         p = nodes(field, d)
-        got = field.velocity(p, 0.0)
+        got = field.sample(p, 0.0)
         crs = pyproj.CRS.from_proj4("+proj=aeqd +lat_0=44 +lon_0=0 +datum=WGS84 +units=m")
         lon_q, lat_q = pyproj.Transformer.from_crs(crs, "EPSG:4326", always_xy=True).transform(p[:, 0], p[:, 1])
         lon_q, lat_q = np.asarray(lon_q), np.asarray(lat_q)
@@ -144,8 +160,10 @@ def test_hycom_packed_shorts_and_the_longitude_wrap(tmp_path):
         water = np.isfinite(got[:, 0])
         assert 0.9 < water.mean() < 1.0  # where a fill value was, the field is NaN, not zero
         ex, ey = in_frame_about((44.0, 0.0), lon_q, lat_q, *hycom_field(lon_q, lat_q, d))
-        np.testing.assert_allclose(got[water, 0], ex[water], rtol=2e-6, atol=2e-7)
-        np.testing.assert_allclose(got[water, 1], ey[water], rtol=2e-6, atol=2e-7)
+        # The cells beside the missing node take their current from their wet corners only.
+        open_water = water & ~((np.abs(lon_q) < 0.25) & (lat_q < 43.25))
+        np.testing.assert_allclose(got[open_water, 0], ex[open_water], rtol=1e-4, atol=5e-6)
+        np.testing.assert_allclose(got[open_water, 1], ey[open_water], rtol=1e-4, atol=5e-6)
 
 
 def roms(tmp_path, angle_deg=30.0):
@@ -181,7 +199,7 @@ def test_roms_c_grid_is_averaged_and_rotated(tmp_path, angle):
     field = ap.currents.from_dataset(roms(tmp_path, angle))
     np.testing.assert_allclose(field.t, [0.0, 3600.0])
     p = nodes(field)
-    got = field.velocity(p, 1800.0)
+    got = field.sample(p, 1800.0)
     inside = np.isfinite(got[:, 0])
     assert inside.sum() > 20
     ex, ey = metric_field(p[inside, 0], p[inside, 1])
@@ -201,7 +219,7 @@ def test_plain_metric_grid_in_km_and_m(tmp_path):
     field = ap.currents.from_dataset(ds)
     np.testing.assert_allclose(field.x, x * 1000)
     q = np.array([[1234.0, 5678.0, 0.0], [19999.0, 1.0, 0.0]])
-    np.testing.assert_allclose(field.velocity(q), np.column_stack(metric_field(q[:, 0], q[:, 1])), rtol=1e-5,
+    np.testing.assert_allclose(field.sample(q), np.column_stack(metric_field(q[:, 0], q[:, 1])), rtol=1e-5,
                                atol=1e-6)
 
 
@@ -215,7 +233,7 @@ def test_csv_points_are_interpolated_onto_a_grid(tmp_path):
     field = ap.currents.from_points(path, resolution=250.0)
     assert field.x[0] == pytest.approx(0.0) and field.x[-1] == pytest.approx(5000.0)
     p = nodes(field)
-    got = field.velocity(p)
+    got = field.sample(p)
     assert np.isfinite(got).all()  # the corners are in the data, so the hull is the box
     ex, ey = metric_field(p[:, 0], p[:, 1])
     np.testing.assert_allclose(got[:, 0], ex, rtol=1e-9, atol=1e-12)
@@ -245,7 +263,7 @@ def test_a_mission_on_copernicus_style_data(tmp_path):
     (lambda p: ap.currents.from_dataset(xr.Dataset({"u": (("y", "x"), np.zeros((2, 2))),
                                                     "v": (("y", "x"), np.zeros((2, 2)))}), u="uu"), "uu"),
     (lambda p: ap.currents.from_dataset(xr.Dataset({"u": (("a", "b"), np.zeros((2, 2))),
-                                                    "v": (("a", "b"), np.zeros((2, 2)))})), "dimension 'a'"),
+                                                    "v": (("a", "b"), np.zeros((2, 2)))})), "needs longitude and latitude"),
     (lambda p: ap.currents.from_dataset(xr.Dataset({"u": (("y", "x"), np.zeros((2, 2))),
                                                     "v": (("y", "x"), np.zeros((2, 2)))},
                                                    coords={"x": [0.0, 0.0], "y": [0.0, 1.0]})), "repeats"),
@@ -301,7 +319,7 @@ def test_roms_s_levels_become_depths(tmp_path, vtransform):
     np.testing.assert_array_equal(field.z, [0.0, 10.0, 25.0, 60.0])
     for depth in (10.0, 17.5, 25.0):
         p = nodes(field, depth)
-        got = field.velocity(p)
+        got = field.sample(p)
         ok = np.isfinite(got[:, 0])
         assert ok.sum() > 30
         # Exact but for the staggering: a level's depth is not linear in h, so the mean of two
@@ -309,7 +327,7 @@ def test_roms_s_levels_become_depths(tmp_path, vtransform):
         np.testing.assert_allclose(got[ok, 0], east(p[ok, 0], p[ok, 1], depth), rtol=0, atol=2e-6)
         np.testing.assert_allclose(got[ok, 1], north(p[ok, 0], p[ok, 1], depth), rtol=0, atol=2e-6)
     # 60 m is below the bottom where h < 60 m (x < 2 000 m): no water there.
-    deep = field.velocity(nodes(field, 60.0))
+    deep = field.sample(nodes(field, 60.0))
     assert np.isnan(deep[nodes(field)[:, 0] < 1500.0, 0]).all()
     # Without h and the rest, the levels cannot become depths: a clear error, or one level.
     bare = ds.drop_vars(["h", "Cs_r", "hc", "Vtransform"])
@@ -328,7 +346,7 @@ def test_packed_values_in_a_dataset_opened_raw(tmp_path):
     ds = xr.Dataset({"water_u": (("y", "x"), raw, attrs), "water_v": (("y", "x"), raw, attrs)},
                     coords={"x": x, "y": y})
     field = ap.currents.from_dataset(ds)
-    np.testing.assert_allclose(field.velocity([[0.0, 0.0, 0.0]])[0], [0.1, 0.1])
-    assert np.isnan(field.velocity([[2000.0, 0.0, 0.0]])[0, 0])
+    np.testing.assert_allclose(field.sample([[0.0, 0.0, 0.0]])[0], [0.1, 0.1])
+    assert np.isnan(field.sample([[2000.0, 0.0, 0.0]])[0, 0])
     with pytest.raises(ValueError, match="coordinate values"):
         ap.currents.from_dataset(xr.Dataset({"u": (("y", "x"), np.zeros((2, 2))), "v": (("y", "x"), np.zeros((2, 2)))}))

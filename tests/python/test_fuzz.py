@@ -121,7 +121,7 @@ def test_any_dataset(ds, origin):
     except ValueError as e:
         assert str(e)
         return
-    assert isinstance(field, ap.GridCurrentField)
+    assert isinstance(field, (ap.GridCurrentField, ap.CurvilinearCurrentField))
 
 
 @FUZZ
@@ -172,5 +172,8 @@ def test_any_plausible_grid(ds, origin, resolution):
     except ValueError as e:
         assert str(e)
         return
-    assert isinstance(field, ap.GridCurrentField)
-    assert np.all(np.diff(field.x) > 0) and np.all(np.diff(field.y) > 0)
+    assert isinstance(field, (ap.GridCurrentField, ap.CurvilinearCurrentField))
+    if isinstance(field, ap.GridCurrentField):
+        assert np.all(np.diff(field.x) > 0) and np.all(np.diff(field.y) > 0)
+    else:
+        assert np.all(np.isfinite(field.px)) and np.all(np.isfinite(field.py))

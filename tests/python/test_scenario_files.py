@@ -37,7 +37,7 @@ def test_a_scenario_on_files_flies(scenario_dir):
     assert s.endpoints(graph) == (0, 5)
     assert s.frame().lat == 44.0 and s.frame().lon == -4.0
     field = s.truth_field()
-    assert isinstance(field, ap.GridCurrentField) and len(field.z) == 3
+    assert isinstance(field, ap.CurvilinearCurrentField) and len(field.z) == 3
     report = ap.run_mission(s, seed=1, path_iterations=15)
     assert report.status == "completed", report.message
     assert report.visited[0] == 0 and report.visited[-1] == 5
