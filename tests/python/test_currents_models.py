@@ -1,0 +1,265 @@
+"""Real model layouts: ROMS with land masks and packed-zero land, CROCO naming with a grid file, a
+polar-stereographic grid with a CF grid_mapping, a noleap calendar, MOM names, and the three real
+NOAA files, each checked against an interpolation of the raw data written here, independently of
+the reader."""
+
+import math
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+xr = pytest.importorskip("xarray")
+pyproj = pytest.importorskip("pyproj")
+
+import auvplan as ap  # noqa: E402
+from auvplan.frame import LocalFrame  # noqa: E402
+
+DATA = Path(__file__).resolve().parents[2] / "data" / "ocean"
+
+
+def relative_errors(got, ref):
+    """Per point, the larger component error over the local speed (floored at 1 cm/s)."""
+    speed = np.maximum(np.hypot(ref[:, 0], ref[:, 1]), 0.01)
+    return np.max(np.abs(got - ref), axis=1) / speed
+
+
+def roms_dataset(packed_zero_land=True):
+    """A 20 x 16 ρ-grid at 40°N, rotated 40° from east, 2 km cells; land: a block of ρ-cells.
+    u, v uniform 0.3, -0.1 m/s along ξ, η in the water; land stored as raw 0 of a packing with an
+    add_offset (it unpacks to a 'current' of 0.34 m/s unless the masks are read)."""
+    ny, nx, h, a = 16, 20, 2000.0, math.radians(40.0)
+    frame = LocalFrame(40.0, -70.0)
+    j, i = np.mgrid[0:ny, 0:nx].astype(float)
+    xr_, yr_ = h * (i * math.cos(a) - j * math.sin(a)), h * (i * math.sin(a) + j * math.cos(a))
+    lon, lat = frame.to_lonlat(xr_ - xr_.mean(), yr_ - yr_.mean())
+    mask = np.ones((ny, nx))
+    mask[5:11, 8:12] = 0.0
+    mask_u = mask[:, :-1] * mask[:, 1:]
+    mask_v = mask[:-1, :] * mask[1:, :]
+    u = np.where(mask_u == 1, 0.3, 0.0)
+    v = np.where(mask_v == 1, -0.1, 0.0)
+    ds = xr.Dataset(
+        {"u": (("ocean_time", "eta_u", "xi_u"), u[None]), "v": (("ocean_time", "eta_v", "xi_v"), v[None]),
+         "mask_rho": (("eta_rho", "xi_rho"), mask), "mask_u": (("eta_u", "xi_u"), mask_u),
+         "mask_v": (("eta_v", "xi_v"), mask_v), "angle": (("eta_rho", "xi_rho"), np.full((ny, nx), a)),
+         "lon_rho": (("eta_rho", "xi_rho"), lon), "lat_rho": (("eta_rho", "xi_rho"), lat)},
+        coords={"ocean_time": np.array(["2024-01-01"], dtype="datetime64[ns]")})
+    if packed_zero_land:  # written as the raw shorts, land as raw 0
+        for name, m in (("u", mask_u), ("v", mask_v)):
+            raw = np.where(m == 1, np.rint((ds[name].values - 0.34) / 0.001), 0).astype("int16")
+            ds[name] = (ds[name].dims, raw, {"scale_factor": 0.001, "add_offset": 0.34})
+    return ds, mask
+
+
+def test_roms_masks_and_packed_zero_land(tmp_path):
+    ds, mask = roms_dataset()
+    path = tmp_path / "roms.nc"
+    ds.to_netcdf(path)
+    raw = xr.open_dataset(path)
+    assert float(raw["u"].values[0, 7, 9]) == pytest.approx(0.34, abs=1e-3)  # land really reads as a current
+    field = ap.currents.from_dataset(path)
+    assert isinstance(field, ap.CurvilinearCurrentField)
+    # At every interior ρ-point: NaN exactly where mask_rho is 0 (the field keeps the interior).
+    pts = np.column_stack([field.px.ravel(), field.py.ravel()])
+    got = field.sample(pts)
+    land = mask[1:-1, 1:-1].ravel() == 0
+    assert np.all(np.isnan(got[land, 0])) and np.all(np.isfinite(got[~land, 0]))
+    # Open water: (0.3, -0.1) along (ξ, η), 40° from east, turned into the frame.
+    interior = np.ones_like(mask, bool)
+    interior[4:12, 7:13] = False  # cells next to the land average a wall's zero
+    open_pts = interior[1:-1, 1:-1].ravel() & ~land
+    a = math.radians(40.0)
+    ue, vn = 0.3 * math.cos(a) + 0.1 * math.sin(a), 0.3 * math.sin(a) - 0.1 * math.cos(a)
+    assert np.allclose(np.hypot(got[open_pts, 0], got[open_pts, 1]), math.hypot(ue, vn), rtol=1e-3)
+    # A leg across the land cannot be flown straight; the planned leg, if any, stays on water.
+    c = np.argwhere(mask[1:-1, 1:-1] == 0)
+    jm, im = c.mean(axis=0).astype(int)
+    start = [field.px[jm, im - 6], field.py[jm, im - 6], 5.0]
+    goal = [field.px[jm, im + 6], field.py[jm, im + 6], 5.0]
+    assert ap.straight_leg_time(start, goal, field, 2.8) == math.inf
+    leg = ap.plan_local_path(start, goal, field, ap.Vehicle.paper(), seed=1)
+    if leg.status == "feasible":
+        assert np_on_land(leg.points, field, mask) == 0
+    else:
+        assert "crosses land or has no data at" in leg.message
+
+
+def np_on_land(points, field, mask):
+    """Samples whose nearest native ρ-point (in grid-index space) is land, from the native mask."""
+    gp = field.grid_position(points)
+    assert np.all(np.isfinite(gp))
+    i, j = np.rint(gp[:, 0]).astype(int) + 1, np.rint(gp[:, 1]).astype(int) + 1  # +1: interior offset
+    return int(np.sum(mask[j, i] == 0))
+
+
+def test_a_mission_on_a_masked_coast_never_touches_land(tmp_path):
+    ds, mask = roms_dataset(packed_zero_land=False)
+    field = ap.currents.from_dataset(ds, out_of_domain="clamp")
+    # Waypoints on the water around the land block, joined to their nearest neighbours.
+    wet = np.argwhere(mask[1:-1, 1:-1] == 1)
+    rng = np.random.default_rng(2)
+    pick = wet[rng.choice(len(wet), 14, replace=False)]
+    pos = np.column_stack([field.px[pick[:, 0], pick[:, 1]], field.py[pick[:, 0], pick[:, 1]], np.full(14, 5.0)])
+    d = np.hypot(*(pos[:, None, :2] - pos[None, :, :2]).transpose(2, 0, 1))
+    edges = sorted({tuple(sorted((a, int(b)))) for a in range(14) for b in np.argsort(d[a])[1:5]})
+    graph = ap.OperatingGraph(pos, np.array(edges))
+    times = ap.expected_edge_times(graph, ap.Vehicle.paper(), field=field)
+    sup = ap.MissionSupervisor(graph, field, ap.Vehicle.paper(), 20000.0, 0, 13)
+    report = sup.run(field)
+    for leg in report.legs:
+        if np.isfinite(leg.actual_time):
+            assert np_on_land(leg.path, field, mask) == 0
+    # Edges whose straight line crosses land have infinite expected times.
+    crossing = [k for k, (a, b) in enumerate(edges)
+                if np_on_land(np.linspace(pos[a], pos[b], 200), field, mask) > 0]
+    assert crossing and all(np.isinf(times[k]).all() for k in crossing)
+
+
+def test_croco_names_with_a_grid_file(tmp_path):
+    ds, mask = roms_dataset(packed_zero_land=False)
+    # CROCO: u on (eta_rho, xi_u), v on (eta_v, xi_rho); the grid in its own file; land stored as 0.
+    his = xr.Dataset({"u": (("time", "eta_rho", "xi_u"), ds["u"].values),
+                      "v": (("time", "eta_v", "xi_rho"), ds["v"].values)},
+                     coords={"time": ("time", [0.0], {"units": "seconds since 2000-01-01"})})
+    grd = xr.Dataset({n: (("eta_rho", "xi_rho"), ds[n].values) for n in ("mask_rho", "angle", "lon_rho", "lat_rho")})
+    his.to_netcdf(tmp_path / "croco_his.nc")
+    grd.to_netcdf(tmp_path / "croco_grd.nc")
+    with pytest.raises(ValueError, match="grid"):
+        ap.currents.from_dataset(tmp_path / "croco_his.nc")
+    field = ap.currents.from_dataset(tmp_path / "croco_his.nc", grid=tmp_path / "croco_grd.nc")
+    got = field.sample(np.column_stack([field.px.ravel(), field.py.ravel()]))
+    land = mask[1:-1, 1:-1].ravel() == 0
+    assert np.all(np.isnan(got[land, 0])) and np.all(np.isfinite(got[~land, 0]))
+
+
+def test_polar_stereographic_grid_mapping(tmp_path):
+    # x/y in km on a north polar stereographic plane (CF attributes), 2-D lat/lon absent: the CRS
+    # places the nodes; grid-relative u, v (sea_water_x/y_velocity) are turned to east/north.
+    gm = {"grid_mapping_name": "polar_stereographic", "straight_vertical_longitude_from_pole": -45.0,
+          "latitude_of_projection_origin": 90.0, "standard_parallel": 70.0, "false_easting": 0.0,
+          "false_northing": 0.0, "semi_major_axis": 6378137.0, "inverse_flattening": 298.257223563}
+    x = np.arange(-600.0, 601.0, 25.0)
+    y = np.arange(-1400.0, -199.0, 25.0)
+    gx, gy = np.meshgrid(x, y)
+    ux, vy = 0.2 + 0.0 * gx, 0.1 + 0.0 * gx  # uniform along the grid's axes
+    ds = xr.Dataset({"u": (("y", "x"), ux, {"standard_name": "sea_water_x_velocity", "grid_mapping": "crs"}),
+                     "v": (("y", "x"), vy, {"standard_name": "sea_water_y_velocity", "grid_mapping": "crs"}),
+                     "crs": ((), 0, gm)},
+                    coords={"x": ("x", x, {"units": "km", "standard_name": "projection_x_coordinate"}),
+                            "y": ("y", y, {"units": "km", "standard_name": "projection_y_coordinate"})})
+    origin = (78.0, -20.0)
+    field = ap.currents.from_dataset(ds, origin=origin)
+    crs = pyproj.CRS.from_cf(gm)
+    to_geo = pyproj.Transformer.from_crs(crs, "EPSG:4326", always_xy=True)
+    frame = LocalFrame(*origin)
+    # Independent reference at random points: a 1 s step along the grid-relative current in the
+    # projected plane, mapped to lon/lat and into the frame.
+    rng = np.random.default_rng(1)
+    qx, qy = rng.uniform(-550e3, 550e3, 400), rng.uniform(-1350e3, -250e3, 400)
+    lon0, lat0 = to_geo.transform(qx, qy)
+    lon1, lat1 = to_geo.transform(qx + 0.2 * 100.0, qy + 0.1 * 100.0)
+    # The grid's scale factor: the step's true length over its plane length.
+    geod = pyproj.Geod(ellps="WGS84")
+    _, _, true = geod.inv(lon0, lat0, lon1, lat1)
+    fx0, fy0 = frame.to_xy(lon0, lat0)
+    fx1, fy1 = frame.to_xy(lon1, lat1)
+    direction = np.column_stack([fx1 - fx0, fy1 - fy0])
+    direction /= np.linalg.norm(direction, axis=1)[:, None]
+    ref = direction * math.hypot(0.2, 0.1)  # the components are speeds along the grid axes
+    got = field.sample(np.column_stack([fx0, fy0]))
+    err = relative_errors(got, ref)
+    assert np.median(err) < 0.01 and np.percentile(err, 99) < 0.05
+    assert np.all(np.isfinite(true))
+    with pytest.raises(ValueError, match="origin"):
+        ap.currents.from_dataset(ds.drop_vars("crs").assign(
+            u=ds.u.assign_attrs(grid_mapping=""), v=ds.v.assign_attrs(grid_mapping="")), origin=origin)
+
+
+@pytest.mark.parametrize("calendar", ["noleap", "365_day", "360_day", "julian", "gregorian"])
+def test_cftime_calendars(tmp_path, calendar):
+    t = np.array([0.0, 24.0, 48.0])
+    ds = xr.Dataset({"u": (("time", "yu_ocean", "xu_ocean"), np.stack([np.full((3, 4), k) for k in (0.1, 0.2, 0.3)])),
+                     "v": (("time", "yu_ocean", "xu_ocean"), np.zeros((3, 3, 4)))},
+                    coords={"time": ("time", t, {"units": "hours since 1990-02-28 00:00:00", "calendar": calendar}),
+                            "yu_ocean": ("yu_ocean", [10.0, 10.1, 10.2], {"units": "degrees_N"}),
+                            "xu_ocean": ("xu_ocean", [20.0, 20.1, 20.2, 20.3], {"units": "degrees_E"})})
+    path = tmp_path / "mom.nc"
+    ds.to_netcdf(path)
+    field = ap.currents.from_dataset(path)
+    np.testing.assert_allclose(field.t, [0.0, 86400.0, 172800.0])
+    centre = [[np.mean(field.px), np.mean(field.py)]]
+    assert field.sample(centre, t=43200.0)[0] == pytest.approx([0.15, 0.0], abs=1e-6)
+    with pytest.raises(ap.DomainError, match="times"):
+        field.velocity(centre, t=1e6)
+
+
+def test_mission_past_the_data_is_refused_or_reported():
+    x = np.linspace(0, 5000, 6)
+    u = np.zeros((2, 6, 6))
+    strict = ap.GridCurrentField(x, x, u, u, [0.0, 3600.0], out_of_domain="error")
+    graph = ap.OperatingGraph([[500, 500, 5], [2500, 2500, 5], [4500, 4500, 5]], [[0, 1], [1, 2], [0, 2]])
+    with pytest.raises(ap.DomainError, match="data cover t in"):
+        ap.MissionSupervisor(graph, strict, ap.Vehicle.paper(), 7200.0, 0, 2)
+    clamp = ap.GridCurrentField(x, x, u, u, [0.0, 1000.0], out_of_domain="clamp")
+    report = ap.MissionSupervisor(graph, clamp, ap.Vehicle.paper(), 7200.0, 0, 2).run(clamp)
+    assert report.status == "completed" and any("data end at t = 1000" in w for w in report.warnings)
+
+
+@pytest.mark.parametrize("name", ["WCOFS_subset.nc", "gridded_current.nc", "wa_RTOFS_global.nc"])
+def test_real_files_agree_with_a_direct_interpolation(name):
+    path = DATA / name
+    if not path.is_file():
+        pytest.skip(f"{path} not shipped")
+    ds = xr.open_dataset(path)
+    rng = np.random.default_rng(0)
+    field = ap.currents.from_dataset(path)
+    if "u_sur" in ds:  # ROMS: faces to ρ-points (walls 0), turned by angle, bilinear in each cell
+        lon, lat = ds.lon_rho.values[1:-1, 1:-1], ds.lat_rho.values[1:-1, 1:-1]
+        frame = LocalFrame(0.5 * (lat.min() + lat.max()), 0.5 * (lon.min() + lon.max()))
+        k = 2
+        u = np.nan_to_num(ds.u_sur.values[k]) * ds.mask_u.values
+        v = np.nan_to_num(ds.v_sur.values[k]) * ds.mask_v.values
+        ur, vr = 0.5 * (u[1:-1, :-1] + u[1:-1, 1:]), 0.5 * (v[:-1, 1:-1] + v[1:, 1:-1])
+        a = ds.angle.values[1:-1, 1:-1]
+        ue, vn = ur * np.cos(a) - vr * np.sin(a), ur * np.sin(a) + vr * np.cos(a)
+        wet = ds.mask_rho.values[1:-1, 1:-1] == 1
+        px, py = frame.to_xy(lon, lat)
+        e, n = frame.axes(lon, lat)
+        fu, fv = ue * e[..., 0] + vn * n[..., 0], ue * e[..., 1] + vn * n[..., 1]
+        m = 5000
+        i, j = rng.integers(0, px.shape[1] - 1, m), rng.integers(0, px.shape[0] - 1, m)
+        fa, fb = rng.uniform(0, 1, m), rng.uniform(0, 1, m)
+
+        def bil(A):
+            return (1 - fa) * (1 - fb) * A[j, i] + fa * (1 - fb) * A[j, i + 1] + (1 - fa) * fb * A[j + 1, i] + \
+                fa * fb * A[j + 1, i + 1]
+        keep = wet[j, i] & wet[j, i + 1] & wet[j + 1, i] & wet[j + 1, i + 1]
+        pts, ref = np.column_stack([bil(px), bil(py)]), np.column_stack([bil(fu), bil(fv)])
+        t = float((ds.ocean_time.values[k] - ds.ocean_time.values[0]) / np.timedelta64(1, "s"))
+    else:  # a regular lon/lat grid: bilinear in lon/lat, east/north turned into the frame at the point
+        lon, lat = ds.lon.values.astype(float), ds.lat.values.astype(float)
+        frame = LocalFrame(0.5 * (lat.min() + lat.max()), 0.5 * (lon.min() + lon.max()))
+        k = 5
+        U, V = ds.water_u.values[k].astype(float), ds.water_v.values[k].astype(float)
+        m = 5000
+        qlon, qlat = rng.uniform(lon.min(), lon.max(), m), rng.uniform(lat.min(), lat.max(), m)
+        ci = np.clip(np.searchsorted(lon, qlon) - 1, 0, len(lon) - 2)
+        cj = np.clip(np.searchsorted(lat, qlat) - 1, 0, len(lat) - 2)
+        fa = (qlon - lon[ci]) / (lon[ci + 1] - lon[ci])
+        fb = (qlat - lat[cj]) / (lat[cj + 1] - lat[cj])
+
+        def bil(A):
+            return (1 - fa) * (1 - fb) * A[cj, ci] + fa * (1 - fb) * A[cj, ci + 1] + (1 - fa) * fb * A[cj + 1, ci] + \
+                fa * fb * A[cj + 1, ci + 1]
+        ru, rv = bil(U), bil(V)
+        keep = np.isfinite(ru) & np.isfinite(rv)
+        e, n = frame.axes(qlon, qlat)
+        ref = np.column_stack([ru * e[:, 0] + rv * n[:, 0], ru * e[:, 1] + rv * n[:, 1]])
+        pts = np.column_stack(frame.to_xy(qlon, qlat))
+        t = float((ds.time.values[k] - ds.time.values[0]) / np.timedelta64(1, "s"))
+    got = field.sample(pts, t=t)
+    assert keep.sum() > 1000
+    assert np.all(np.isfinite(got[keep]))  # a point in a cell with four wet corners is never land
+    err = relative_errors(got[keep], ref[keep])
+    assert np.median(err) <= 0.01 and np.percentile(err, 99) <= 0.05
