@@ -44,6 +44,7 @@ def report_to_dict(report: "_core.MissionReport", *, paths: bool = False) -> Dic
         "compute_time": report.compute_time,
         "mission_cost": _number(report.mission_cost),
         "score": report.score,
+        "warnings": list(report.warnings),
         "legs": legs,
         "reroutes": [
             {"at_node": r.at_node, "reason": r.reason, "old_route": list(r.old_route), "new_route": list(r.new_route),
@@ -68,4 +69,5 @@ def legs_table(report: "_core.MissionReport") -> str:
                  f"{len(report.reroutes)} re-routes, {report.route_time:.0f} s of {report.battery_time:.0f} s flown, "
                  f"{report.remaining_time:.0f} s left, {report.compute_time:.2f} s planning"
                  + (f" - {report.message}" if report.message else ""))
+    lines += [f"warning: {w}" for w in report.warnings]
     return "\n".join(lines)

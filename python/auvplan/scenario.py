@@ -70,6 +70,24 @@ class Scenario:
     origin: str = ""
     start: str = ""
     target: str = ""
+    #: How the currents file is read (see auvplan.currents.from_dataset; "" = found or default):
+    #: velocity variable names; a grid file beside it (ROMS/CROCO masks, positions, angle, h);
+    #: depths "0, 10, 25" for s-levels, or one s_level ("-1" the top); resolution in m (0 keeps the
+    #: data's own grid); time_origin (a date, or a number in the data's time unit) is mission time 0;
+    #: out_of_domain "error" | "clamp" | "zero"; components "auto" | "east_north" | "grid".
+    #: currents_window "auto" reads only the waypoints' box plus currents_margin metres, the
+    #: mission's time span and the waypoints' depths; "all" reads the whole file.
+    currents_u: str = ""
+    currents_v: str = ""
+    currents_grid: str = ""
+    currents_depths: str = ""
+    currents_s_level: str = ""
+    currents_resolution: float = 0.0
+    currents_time_origin: str = ""
+    currents_out_of_domain: str = "error"
+    currents_components: str = "auto"
+    currents_window: str = "auto"
+    currents_margin: float = 20000.0
 
     @staticmethod
     def paper(seed: int = 0) -> "Scenario":
@@ -101,9 +119,21 @@ class Scenario:
         if self.policy not in ("paper", "reserve"):
             raise ValueError(f"policy = {self.policy!r}: must be 'paper' or 'reserve'")
         _options.seed_value(self.seed)
-        for name in ("waypoints", "currents", "origin", "start", "target"):
+        for name in ("waypoints", "currents", "origin", "start", "target", "currents_u", "currents_v",
+                     "currents_grid", "currents_depths", "currents_s_level", "currents_time_origin",
+                     "currents_out_of_domain", "currents_components", "currents_window"):
             if not isinstance(getattr(self, name), str):
                 raise ValueError(f"{name} = {getattr(self, name)!r}: must be a string")
+        for name in ("currents_resolution", "currents_margin"):
+            value = getattr(self, name)
+            if isinstance(value, bool) or not isinstance(value, (int, float)) or not (math.isfinite(value) and value >= 0):
+                raise ValueError(f"{name} = {value!r}: must be non-negative and finite")
+        for name, known in (("currents_out_of_domain", ("error", "clamp", "zero")),
+                            ("currents_components", ("auto", "east_north", "grid")),
+                            ("currents_window", ("auto", "all"))):
+            if getattr(self, name) not in known:
+                raise ValueError(f"{name} = {getattr(self, name)!r}: must be one of {list(known)}")
+        self._reader_options()  # checks depths, s_level and time_origin
         if self.origin:
             self._origin()
         if (self.start or self.target) and not self.waypoints:
@@ -153,14 +183,72 @@ class Scenario:
             return self._waypoints().frame
         return None
 
-    def _data_field(self) -> "_core.GridCurrentField":
+    def _reader_options(self) -> dict:
+        """from_dataset's keyword arguments from the currents_* settings."""
+        o: dict = {"out_of_domain": self.currents_out_of_domain, "components": self.currents_components}
+        if self.currents_u:
+            o["u"] = self.currents_u
+        if self.currents_v:
+            o["v"] = self.currents_v
+        if self.currents_depths:
+            try:
+                o["depths"] = [float(d) for d in self.currents_depths.split(",")]
+            except ValueError:
+                raise ValueError(f"currents_depths = {self.currents_depths!r}: must be depths in m, "
+                                 "\"0, 10, 25\"") from None
+        if self.currents_s_level:
+            try:
+                o["s_level"] = int(self.currents_s_level)
+            except ValueError:
+                raise ValueError(f"currents_s_level = {self.currents_s_level!r}: must be an integer, "
+                                 "\"-1\" the top") from None
+        if self.currents_resolution:
+            o["resolution"] = float(self.currents_resolution)
+        if self.currents_time_origin:
+            try:
+                o["time_origin"] = float(self.currents_time_origin)
+            except ValueError:
+                o["time_origin"] = self.currents_time_origin  # a date
+        return o
+
+    def _data_field(self) -> "_core.CurrentField":
         from . import currents
 
+        cached = getattr(self, "_field_cache", None)
+        key = dataclasses.astuple(self), getattr(self, "_base", None)
+        if cached is not None and cached[0] == key:
+            return cached[1]
         frame = self.frame()
+        options = self._reader_options()
+        if self.currents_grid:
+            options["grid"] = self._path("currents_grid")
+        if self.currents_window == "auto":
+            options.update(self._window(frame))
         try:
-            return currents.from_dataset(self._path("currents"), origin=(frame.lat, frame.lon) if frame else None)
+            field = currents.from_dataset(self._path("currents"), origin=(frame.lat, frame.lon) if frame else None,
+                                          **options)
         except ValueError as e:
             raise ValueError(f"scenario.currents: {e}") from None
+        self._field_cache = (key, field)  # the truth and the forecast are the same data
+        return field
+
+    def _window(self, frame) -> dict:
+        """The part of the data the mission needs: the waypoints' box plus currents_margin, the
+        battery time (and one step beyond), the waypoints' depths."""
+        window = {"time_range": (0.0, self.battery_time)}
+        if not self.waypoints:
+            return window
+        p = self._waypoints().graph.positions
+        lo, hi = p[:, :2].min(axis=0) - self.currents_margin, p[:, :2].max(axis=0) + self.currents_margin
+        if frame is not None:
+            corners_x = np.array([lo[0], hi[0], hi[0], lo[0], 0.5 * (lo[0] + hi[0]), 0.5 * (lo[0] + hi[0])])
+            corners_y = np.array([lo[1], lo[1], hi[1], hi[1], lo[1], hi[1]])
+            lon, lat = frame.to_lonlat(corners_x, corners_y)
+            window["bbox"] = (float(lon.min()), float(lat.min()), float(lon.max()), float(lat.max()))
+        else:
+            window["bbox"] = (float(lo[0]), float(lo[1]), float(hi[0]), float(hi[1]))
+        window["depth_range"] = (float(p[:, 2].min()), float(p[:, 2].max()))
+        return window
 
     def vehicle(self) -> "_core.Vehicle":
         p = _core.Vehicle.paper()
