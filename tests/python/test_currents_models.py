@@ -263,3 +263,28 @@ def test_real_files_agree_with_a_direct_interpolation(name):
     assert np.all(np.isfinite(got[keep]))  # a point in a cell with four wet corners is never land
     err = relative_errors(got[keep], ref[keep])
     assert np.median(err) <= 0.01 and np.percentile(err, 99) <= 0.05
+
+
+def test_cf_flag_mask_and_a_nemo_style_curvilinear_grid():
+    # NEMO-like: dims (y, x) without coordinates, 2-D nav_lon/nav_lat, grid-relative vozocrtx /
+    # vomecrty on a grid turned 30° from east, a CF flag mask beside them (0 land, 1 sea).
+    ny, nx, a = 12, 15, math.radians(30.0)
+    frame = LocalFrame(60.0, 5.0)
+    j, i = np.mgrid[0:ny, 0:nx].astype(float)
+    x, y = 3000.0 * (i * math.cos(a) - j * math.sin(a)), 3000.0 * (i * math.sin(a) + j * math.cos(a))
+    lon, lat = frame.to_lonlat(x - x.mean(), y - y.mean())
+    flags = np.ones((ny, nx), np.int8)
+    flags[4:8, 6:9] = 0
+    ds = xr.Dataset({"vozocrtx": (("y", "x"), np.full((ny, nx), 0.2), {"standard_name": "sea_water_x_velocity"}),
+                     "vomecrty": (("y", "x"), np.zeros((ny, nx)), {"standard_name": "sea_water_y_velocity"}),
+                     "landsea": (("y", "x"), flags, {"flag_values": np.array([0, 1], np.int8),
+                                                     "flag_meanings": "land sea"})},
+                    coords={"nav_lon": (("y", "x"), lon), "nav_lat": (("y", "x"), lat)})
+    field = ap.currents.from_dataset(ds, origin=(60.0, 5.0))
+    got = field.sample(np.column_stack([field.px.ravel(), field.py.ravel()]))
+    land = flags.ravel() == 0
+    assert np.all(np.isnan(got[land, 0])) and np.all(np.isfinite(got[~land, 0]))
+    # 0.2 m/s along the grid's ξ axis: 30° from east, in the frame within the meridian convergence.
+    far = ~land & (np.abs(field.px.ravel()) < 15000) & (np.abs(field.py.ravel()) < 15000)
+    angles = np.degrees(np.arctan2(got[far, 1], got[far, 0]))
+    assert np.allclose(angles, 30.0, atol=0.5) and np.allclose(np.hypot(got[far, 0], got[far, 1]), 0.2, rtol=1e-3)

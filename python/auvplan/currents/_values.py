@@ -33,15 +33,21 @@ def _flag(attrs, *words) -> list:
 
 def land_masks(ds, dims) -> list:
     """Boolean land masks over the horizontal dims `dims` (and possibly depth/time) that the
-    dataset carries beside its velocities: CF flag masks (flag_meanings naming land or water),
+    dataset carries beside its velocities: CF flag masks (flag_meanings naming land, or a mask's
+    naming water),
     CF binary masks (land_binary_mask, sea_binary_mask) and the usual 0/1 masks (NEMO tmask,
     umask, vmask; generic mask, land_mask, sea_mask). Each as (DataArray of bools, name)."""
     out = []
-    for name, var in ds.variables.items():
+    for name in ds.variables:
+        var = ds[name]
         if not set(dims) <= set(var.dims) or name in dims:
             continue
         attrs, sn, low = var.attrs, str(var.attrs.get("standard_name", "")), str(name).lower()
-        land_values, water_values = _flag(attrs, "land"), _flag(attrs, "water", "sea", "ocean", "wet")
+        # Flag variables are masks only when a meaning names land, or when the variable calls itself
+        # a mask (so a quality flag meaning "sea_ice" does not turn the rest into land).
+        land_values = _flag(attrs, "land")
+        is_mask = "mask" in f"{low} {sn} {attrs.get('long_name', '')}".lower()
+        water_values = _flag(attrs, "water", "sea", "ocean", "wet") if is_mask else []
         if land_values:
             out.append((var.isin(land_values), name))
         elif water_values:
