@@ -176,6 +176,11 @@ bool CurvilinearCurrentField::find_cell(double x, double y, double& gi, double& 
     for (int k = start_[b]; k < start_[b + 1]; ++k) {
         const Eigen::Index i = cells_[static_cast<std::size_t>(k)] % ncx;
         const Eigen::Index j = cells_[static_cast<std::size_t>(k)] / ncx;
+        // The cell's bounding box first: most candidates of a bucket are ruled out without Newton.
+        const double x00 = px_(j, i), x10 = px_(j, i + 1), x01 = px_(j + 1, i), x11 = px_(j + 1, i + 1);
+        if ((x < x00 && x < x10 && x < x01 && x < x11) || (x > x00 && x > x10 && x > x01 && x > x11)) continue;
+        const double y00 = py_(j, i), y10 = py_(j, i + 1), y01 = py_(j + 1, i), y11 = py_(j + 1, i + 1);
+        if ((y < y00 && y < y10 && y < y01 && y < y11) || (y > y00 && y > y10 && y > y01 && y > y11)) continue;
         double a, bb;
         if (invert_cell(i, j, x, y, a, bb)) {
             gi = static_cast<double>(i) + std::clamp(a, 0.0, 1.0);

@@ -288,3 +288,57 @@ def test_cf_flag_mask_and_a_nemo_style_curvilinear_grid():
     far = ~land & (np.abs(field.px.ravel()) < 15000) & (np.abs(field.py.ravel()) < 15000)
     angles = np.degrees(np.arctan2(got[far, 1], got[far, 0]))
     assert np.allclose(angles, 30.0, atol=0.5) and np.allclose(np.hypot(got[far, 0], got[far, 1]), 0.2, rtol=1e-3)
+
+
+def test_rotated_pole_grid():
+    # CF rotated_latitude_longitude: rlon/rlat in degrees of the rotated sphere, placed by the CRS.
+    gm = {"grid_mapping_name": "rotated_latitude_longitude", "grid_north_pole_latitude": 40.0,
+          "grid_north_pole_longitude": -170.0}
+    rlon, rlat = np.arange(-2.0, 2.01, 0.1), np.arange(-1.5, 1.51, 0.1)
+    ds = xr.Dataset({"uo": (("rlat", "rlon"), np.full((rlat.size, rlon.size), 0.25),
+                            {"standard_name": "eastward_sea_water_velocity", "grid_mapping": "rotated_pole"}),
+                     "vo": (("rlat", "rlon"), np.zeros((rlat.size, rlon.size)),
+                            {"standard_name": "northward_sea_water_velocity", "grid_mapping": "rotated_pole"}),
+                     "rotated_pole": ((), 0, gm)},
+                    coords={"rlon": ("rlon", rlon, {"standard_name": "grid_longitude", "units": "degrees"}),
+                            "rlat": ("rlat", rlat, {"standard_name": "grid_latitude", "units": "degrees"})})
+    crs = pyproj.CRS.from_cf(gm)
+    lon_c, lat_c = pyproj.Transformer.from_crs(crs, "EPSG:4326", always_xy=True).transform(0.0, 0.0)
+    field = ap.currents.from_dataset(ds, origin=(lat_c, lon_c))
+    # The rotated grid's centre is the frame's origin, and there the current is 0.25 m/s east.
+    assert field.sample([[0.0, 0.0]])[0] == pytest.approx([0.25, 0.0], abs=1e-4)
+    assert np.hypot(field.px, field.py).min() < 6000.0
+
+
+def test_mom_names_depths_and_named_true_positions():
+    # MOM: u on (time, st_ocean, yu_ocean, xu_ocean) with nominal 1-D axes, and the true positions
+    # in 2-D geolon_c/geolat_c named by the variable's coordinates attribute (a tripolar grid's way).
+    x, y = np.arange(0.0, 2.01, 0.25), np.arange(60.0, 61.01, 0.25)
+    glon, glat = np.meshgrid(x + 10.0, y)  # true positions: 10° east of the nominal ones
+    u = np.broadcast_to(np.array([0.1, 0.3])[:, None, None], (2, y.size, x.size))[None]
+    ds = xr.Dataset({"u": (("time", "st_ocean", "yu_ocean", "xu_ocean"), u,
+                           {"standard_name": "sea_water_x_velocity", "coordinates": "geolon_c geolat_c"}),
+                     "v": (("time", "st_ocean", "yu_ocean", "xu_ocean"), 0 * u,
+                           {"standard_name": "sea_water_y_velocity", "coordinates": "geolon_c geolat_c"}),
+                     "geolon_c": (("yu_ocean", "xu_ocean"), glon, {"units": "degrees_E"}),
+                     "geolat_c": (("yu_ocean", "xu_ocean"), glat, {"units": "degrees_N"})},
+                    coords={"time": ("time", [0.0], {"units": "days since 1990-01-01", "calendar": "noleap"}),
+                            "st_ocean": ("st_ocean", [5.0, 25.0], {"units": "meters", "positive": "down"}),
+                            "xu_ocean": ("xu_ocean", x, {"units": "degrees_E"}),
+                            "yu_ocean": ("yu_ocean", y, {"units": "degrees_N"})})
+    field = ap.currents.from_dataset(ds, origin=(60.5, 11.0))
+    np.testing.assert_allclose(field.z, [5.0, 25.0])
+    assert field.sample([[0.0, 0.0, 15.0]])[0] == pytest.approx([0.2, 0.0], abs=2e-3)  # placed at the true positions
+
+
+def test_roms_wet_dry_mask_makes_a_drying_bank_land_at_its_times():
+    ds, mask = roms_dataset(packed_zero_land=False)
+    ds = xr.concat([ds, ds.assign_coords(ocean_time=ds.ocean_time + np.timedelta64(1, "h"))], "ocean_time",
+                   data_vars="minimal", coords="minimal", compat="override")
+    wd = np.ones((2,) + mask.shape)
+    wd[1, 2:4, 2:4] = 0.0  # a bank that dries in the second hour
+    ds["wetdry_mask_rho"] = (("ocean_time", "eta_rho", "xi_rho"), wd)
+    field = ap.currents.from_dataset(ds)
+    bank = [[field.px[2, 2], field.py[2, 2]]]  # interior index 2 = ρ-point 3
+    assert np.isfinite(field.sample(bank, t=0.0)).all()
+    assert np.isnan(field.sample(bank, t=3600.0)).all()

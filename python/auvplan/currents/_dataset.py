@@ -269,7 +269,10 @@ def _read_collocated(ds, uvar, vvar, origin, resolution, time_origin, out_of_dom
     crs = geo.crs_of(ds, uvar)
     aux = geo.auxiliary_lonlat(ds, uvar, hy, hx)
     regular_metric = False
-    if kx == "lon" and ky == "lat" and cx is not None and cy is not None:
+    # 2-D positions the variable itself names are its true positions (CF auxiliary coordinates):
+    # they win over 1-D axes, which on tripolar or rotated grids are only nominal.
+    aux_named = aux is not None and aux[0] in geo.named_coordinates(uvar) and aux[1] in geo.named_coordinates(uvar)
+    if kx == "lon" and ky == "lat" and cx is not None and cy is not None and not aux_named:
         lon1, lat1 = np.asarray(cx.values, float), np.asarray(cy.values, float)
         geo.check_finite(hx, lon1)
         geo.check_finite(hy, lat1)
@@ -289,12 +292,14 @@ def _read_collocated(ds, uvar, vvar, origin, resolution, time_origin, out_of_dom
     elif crs is not None:
         if cx is None or cy is None:
             raise ValueError(f"data: axes {hx!r}/{hy!r} have no coordinate values (positions are needed)")
-        x1 = np.asarray(cx.values, float) * geo.length_factor(cx, hx)
-        y1 = np.asarray(cy.values, float) * geo.length_factor(cy, hy)
+        angular = crs.is_geographic  # a rotated pole: its axes are degrees
+        x1 = np.asarray(cx.values, float) * geo.length_factor(cx, hx, angular)
+        y1 = np.asarray(cy.values, float) * geo.length_factor(cy, hy, angular)
         geo.check_finite(hx, x1)
         geo.check_finite(hy, y1)
         gx, gy = np.meshgrid(x1, y1)
         lon, lat = geo.projected_to_lonlat(crs, gx, gy)
+        lon = geo.wrap_longitudes(lon)
     else:
         for name, c in ((hx, cx), (hy, cy)):
             if c is None:

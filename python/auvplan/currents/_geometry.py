@@ -16,10 +16,13 @@ from ._names import LAT_NAMES, LON_NAMES, classify
 _EARTH_RADIUS = 6_371_000.0
 
 
-def length_factor(var, name: str) -> float:
-    """Metres per unit of a projected or metric axis."""
+def length_factor(var, name: str, angular_ok: bool = False) -> float:
+    """Metres per unit of a projected or metric axis (1 for the degrees of a rotated-pole axis,
+    which its CRS takes as they are, when angular_ok)."""
     units = str(var.attrs.get("units", "m")).strip().lower() if var is not None else "m"
     if units in ("m", "metre", "metres", "meter", "meters", "", "1"):
+        return 1.0
+    if angular_ok and units.startswith("degree"):
         return 1.0
     if units in ("km", "kilometre", "kilometres", "kilometer", "kilometers"):
         return 1000.0
@@ -42,9 +45,15 @@ def wrap_longitudes(lon: np.ndarray) -> np.ndarray:
     return wrapped
 
 
+def named_coordinates(var) -> list:
+    """The auxiliary coordinates a variable names (CF `coordinates`; xarray keeps it in encoding)."""
+    return (str(var.attrs.get("coordinates", "")) + " " + str(var.encoding.get("coordinates", ""))).split()
+
+
 def auxiliary_lonlat(ds, var, hy: str, hx: str) -> Optional[Tuple[str, str]]:
-    """Names of 2-D longitude and latitude coordinates over (hy, hx), if the data have them."""
-    candidates = str(var.attrs.get("coordinates", "")).split() + [str(n) for n in ds.variables]
+    """Names of 2-D longitude and latitude coordinates over (hy, hx), if the data have them: those
+    the variable names first, then any in the dataset."""
+    candidates = named_coordinates(var) + [str(n) for n in ds.variables]
     lon = lat = None
     for name in candidates:
         if name not in ds.variables or set(ds[name].dims) != {hy, hx}:

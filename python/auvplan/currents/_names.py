@@ -30,7 +30,7 @@ LAT_NAMES = ("latitude", "lat", "nav_lat", "lat_rho", "gphit", "yu_ocean", "yt_o
              "geolat_t", "lat_u", "lat_v")
 DEPTH_NAMES = ("depth", "z", "lev", "level", "deptht", "depthu", "depthv", "st_ocean", "sw_ocean", "zlev", "z_t",
                "depth_below_sea")
-TIME_NAMES = ("time", "t", "ocean_time", "time_counter", "mt", "valid_time", "times")
+TIME_NAMES = ("time", "t", "ocean_time", "time_counter", "mt", "valid_time", "times", "scrum_time")
 
 _DEG_EAST = re.compile(r"deg(ree)?s?[ _]?e(ast)?")
 _DEG_NORTH = re.compile(r"deg(ree)?s?[ _]?n(orth)?")
@@ -51,9 +51,15 @@ def classify(name: str, var) -> str:
     units = str(attrs.get("units", ""))
     axis = str(attrs.get("axis", "")).upper()
     low = name.lower()
-    if standard in ("longitude", "grid_longitude") or is_lon_units(units) or low in LON_NAMES:
+    # Rotated-pole axes (CF grid_longitude / grid_latitude) are a projection's coordinates, in
+    # degrees of the rotated sphere: x and y, placed by their grid_mapping.
+    if standard == "grid_longitude" or low in ("rlon", "rotated_longitude"):
+        return "x"
+    if standard == "grid_latitude" or low in ("rlat", "rotated_latitude"):
+        return "y"
+    if standard == "longitude" or is_lon_units(units) or low in LON_NAMES:
         return "lon"
-    if standard in ("latitude", "grid_latitude") or is_lat_units(units) or low in LAT_NAMES:
+    if standard == "latitude" or is_lat_units(units) or low in LAT_NAMES:
         return "lat"
     if standard == "time" or axis == "T" or low in TIME_NAMES or " since " in units.lower() or (
             var is not None and (np.issubdtype(var.dtype, np.datetime64) or var.dtype == object)):
