@@ -342,3 +342,25 @@ def test_roms_wet_dry_mask_makes_a_drying_bank_land_at_its_times():
     bank = [[field.px[2, 2], field.py[2, 2]]]  # interior index 2 = ρ-point 3
     assert np.isfinite(field.sample(bank, t=0.0)).all()
     assert np.isnan(field.sample(bank, t=3600.0)).all()
+
+
+def test_a_window_reads_only_what_the_mission_needs(tmp_path):
+    lon, lat = np.arange(-10.0, 0.01, 0.1), np.arange(40.0, 50.01, 0.1)
+    depth = np.array([0.5, 10.0, 50.0, 200.0, 1000.0])
+    time_axis = np.datetime64("2024-01-01") + np.arange(48) * np.timedelta64(1, "h")
+    shape = (time_axis.size, depth.size, lat.size, lon.size)
+    ds = xr.Dataset({"uo": (("time", "depth", "latitude", "longitude"), np.full(shape, 0.1, "float32")),
+                     "vo": (("time", "depth", "latitude", "longitude"), np.zeros(shape, "float32"))},
+                    coords={"time": time_axis, "depth": depth, "latitude": lat, "longitude": lon})
+    path = tmp_path / "big.nc"
+    ds.to_netcdf(path)
+    field = ap.currents.from_dataset(path, bbox=(-5.05, 44.95, -3.99, 46.01), time_range=(3600.0, 5 * 3600.0),
+                                     depth_range=(5.0, 20.0))
+    # Nodes inside the box plus two on each side; the times and levels that bracket the ranges.
+    assert field.px.shape == (11 + 4, 11 + 4)
+    np.testing.assert_allclose(field.t, np.arange(1, 6) * 3600.0)
+    np.testing.assert_allclose(field.z, [0.5, 10.0, 50.0])
+    with pytest.raises(ValueError, match="bbox"):
+        ap.currents.from_dataset(path, bbox=(20.0, 10.0, 21.0, 11.0))
+    with pytest.raises(ValueError, match="bbox"):
+        ap.currents.from_dataset(path, bbox=(1.0, 2.0))

@@ -82,7 +82,8 @@ def _bbox_mask(bbox, a: np.ndarray, b: np.ndarray, geographic: bool) -> np.ndarr
 
 
 def _axis_window(values: np.ndarray, lo_hi, name: str) -> slice:
-    """Indices of an increasing or decreasing axis that bracket [lo, hi] (one more on each side)."""
+    """Indices of an axis that bracket [lo, hi]: those inside, and the nearest outside on a side
+    where no value falls exactly on the bound."""
     if lo_hi is None:
         return slice(None)
     try:
@@ -95,9 +96,9 @@ def _axis_window(values: np.ndarray, lo_hi, name: str) -> slice:
     below = np.nonzero(values < lo)[0]
     above = np.nonzero(values > hi)[0]
     ks = list(inside)
-    if below.size:
+    if below.size and not np.any(values == lo):
         ks.append(below[np.argmax(values[below])])
-    if above.size:
+    if above.size and not np.any(values == hi):
         ks.append(above[np.argmin(values[above])])
     if not ks:
         raise ValueError(f"{name} = {lo_hi!r}: no data there")
@@ -185,8 +186,8 @@ def from_dataset(data: Any, *, u: Optional[str] = None, v: Optional[str] = None,
     variables' attributes), "east_north" or "grid" (along the grid's own axes, turned by its
     angle). bbox: (lon_min, lat_min, lon_max, lat_max) in degrees (x/y in metres for data in
     metres), time_range: (start, end) in seconds of mission time, depth_range: (top, bottom) m:
-    only that window is read (plus a margin of two nodes or one step), so a file of tens of GB
-    can be used lazily.
+    only that window is read (the nodes inside plus two on each side, the times and levels that
+    bracket the ranges), so a file of tens of GB can be used lazily.
     """
     _check_policy(out_of_domain)
     if components not in COMPONENTS:
