@@ -129,11 +129,13 @@ def write_big(path: Path, gigabytes: float) -> dict:
 READ_AND_REPORT = """
 import json, resource, sys, time
 t0 = time.perf_counter()
-import auvplan as ap
+import auvplan as ap, xarray, dask.array, netCDF4, pyproj
+baseline = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
 kw = json.loads(sys.argv[2])
 field = ap.currents.from_dataset(sys.argv[1], **kw)
 elapsed = time.perf_counter() - t0
-print(json.dumps({"seconds": elapsed, "peak_mb": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024}))
+print(json.dumps({"seconds": elapsed, "baseline_mb": baseline,
+                  "peak_mb": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024}))
 """
 
 
@@ -309,6 +311,8 @@ def main() -> None:
         "not the grid's cells, so it is a different interpolant, not the reference.", "",
         "## A window of a file larger than memory should need", "",
         "| file | window | `from_dataset` with the window (s) | peak RSS (MB) |", "|---|---|---|---|", big_row, "",
+        f"A process that only imports auvplan, xarray, Dask, netCDF4 and pyproj peaks at {lazy['baseline_mb']:.0f} MB: "
+        "most of every peak above is that.", "",
         "The file is opened lazily (xarray with Dask chunks): only the nodes in the box (plus two), the "
         "times bracketing the span and the levels bracketing the depths are read.", *notes,
     ]

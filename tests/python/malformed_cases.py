@@ -123,7 +123,46 @@ CASES = [
      "needs columns"),
     ("M45", "a GeoJSON that is not a FeatureCollection",
      lambda t: ap.waypoints.from_geojson({"type": "Point", "coordinates": [0, 0]}), "FeatureCollection"),
+    ("M46", "an origin for data in metres with no geographic reference",
+     lambda t: ap.currents.from_dataset(_plain(), origin=(44.0, -4.0)), "no geographic reference"),
+    ("M47", "a window outside the data", lambda t: ap.currents.from_dataset(_lonlat(), bbox=(50, 10, 51, 11)),
+     "no data inside"),
+    ("M48", "an unknown out-of-domain policy",
+     lambda t: ap.currents.from_dataset(_lonlat(), out_of_domain="wrap"), "out_of_domain"),
+    ("M49", "an unknown components convention",
+     lambda t: ap.currents.from_dataset(_lonlat(), components="polar"), "components"),
+    ("M50", "a grid file of another grid", lambda t: ap.currents.from_dataset(_lonlat(), grid=_other_grid(t)),
+     "the data's own grid"),
+    ("M51", "a time origin that is not a date of the data's calendar",
+     lambda t: ap.currents.from_dataset(_cftime(t), time_origin="1990-02-30"), "time_origin"),
+    ("M52", "an unknown currents_out_of_domain in a scenario",
+     lambda t: _toml(t, '[scenario]\ncurrents_out_of_domain = "wrap"\n'), "currents_out_of_domain"),
 ]
+
+
+def _lonlat():
+    xr = _xr()
+    z = np.zeros((3, 3))
+    return xr.Dataset({"uo": (("lat", "lon"), z), "vo": (("lat", "lon"), z)},
+                      coords={"lat": ("lat", [0.0, 0.1, 0.2], {"units": "degrees_north"}),
+                              "lon": ("lon", [0.0, 0.1, 0.2], {"units": "degrees_east"})})
+
+
+def _other_grid(tmp):
+    p = Path(tmp) / "grid.nc"
+    _xr().Dataset({"mask": (("lat", "lon"), np.ones((4, 4)))}).to_netcdf(p)
+    return p
+
+
+def _cftime(tmp):
+    xr = _xr()
+    z = np.zeros((2, 3, 3))
+    p = Path(tmp) / "c.nc"
+    xr.Dataset({"uo": (("time", "lat", "lon"), z), "vo": (("time", "lat", "lon"), z)},
+               coords={"time": ("time", [0.0, 1.0], {"units": "days since 1990-01-01", "calendar": "noleap"}),
+                       "lat": ("lat", [0.0, 0.1, 0.2], {"units": "degrees_north"}),
+                       "lon": ("lon", [0.0, 0.1, 0.2], {"units": "degrees_east"})}).to_netcdf(p)
+    return p
 
 
 def _negative_leg():
