@@ -9,7 +9,8 @@ Accuracy is against a direct interpolation of the raw data written here (bilinea
 cells: lon/lat for regular grids, the projection plane for projected ones, the cell for ROMS), turned
 to east/north and into the frame at the point: per point the larger component error over the local
 speed (floored at 1 cm/s). Times are wall-clock seconds on this machine (median of 3 runs); peak
-memory is the reading process's maximum resident set (each read runs in a fresh process).
+memory is the reading process's own high-water mark of resident memory (VmHWM; each read runs in a
+fresh process).
 """
 
 from __future__ import annotations
@@ -126,16 +127,20 @@ def write_big(path: Path, gigabytes: float) -> dict:
     return {"steps": steps, "nodes": lon.size * lat.size, "depths": depth.size}
 
 
+# The child's own high-water mark (VmHWM: getrusage's ru_maxrss can carry the parent's over exec).
 READ_AND_REPORT = """
-import json, resource, sys, time
+import json, sys, time
+def hwm_mb():
+    for line in open("/proc/self/status"):
+        if line.startswith("VmHWM:"):
+            return int(line.split()[1]) / 1024
 t0 = time.perf_counter()
 import auvplan as ap, xarray, dask.array, netCDF4, pyproj
-baseline = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
+baseline = hwm_mb()
 kw = json.loads(sys.argv[2])
 field = ap.currents.from_dataset(sys.argv[1], **kw)
 elapsed = time.perf_counter() - t0
-print(json.dumps({"seconds": elapsed, "baseline_mb": baseline,
-                  "peak_mb": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024}))
+print(json.dumps({"seconds": elapsed, "baseline_mb": baseline, "peak_mb": hwm_mb()}))
 """
 
 
