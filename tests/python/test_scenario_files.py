@@ -37,7 +37,12 @@ def test_a_scenario_on_files_flies(scenario_dir):
     assert s.endpoints(graph) == (0, 5)
     assert s.frame().lat == 44.0 and s.frame().lon == -4.0
     field = s.truth_field()
-    assert isinstance(field, ap.CurvilinearCurrentField) and len(field.z) == 3
+    # Read through the mission's window: the waypoints' depths (all 10 m) are one level of the file's
+    # three; with currents_window = "all" the whole file.
+    assert isinstance(field, ap.CurvilinearCurrentField) and list(field.z) == [10.0]
+    s.currents_window = "all"
+    assert len(s.truth_field().z) == 3
+    s.currents_window = "auto"
     report = ap.run_mission(s, seed=1, path_iterations=15)
     assert report.status == "completed", report.message
     assert report.visited[0] == 0 and report.visited[-1] == 5
