@@ -40,6 +40,7 @@ configure_file(cmake/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/auvpla
 
 add_library(auvplan
   cpp/src/bspline.cpp
+  cpp/src/cell_locator.cpp
   cpp/src/current.cpp
   cpp/src/curvilinear_current.cpp
   cpp/src/firefly.cpp

@@ -10,6 +10,7 @@
 #include <Eigen/Core>
 
 #include "auvplan/current.hpp"
+#include "auvplan/detail/cell_locator.hpp"
 #include "auvplan/detail/gridded_values.hpp"
 
 namespace auvplan {
@@ -44,30 +45,18 @@ public:
     /// position is that of the nearest point of the grid).
     bool grid_position(double x, double y, double& gi, double& gj) const;
 
-    const Eigen::MatrixXd& px() const { return px_; }
-    const Eigen::MatrixXd& py() const { return py_; }
+    const Eigen::MatrixXd& px() const { return locator_.px(); }
+    const Eigen::MatrixXd& py() const { return locator_.py(); }
     const Eigen::VectorXd& z() const { return values_.z(); }
     const Eigen::VectorXd& t() const { return values_.t(); }
 
 private:
     Velocity2 lookup(double x, double y, double z, double t, bool raise) const;
-    /// Inverts cell (i, j)'s bilinear map at (x, y); false when the point is outside the cell
-    /// (a, b are then the unclamped Newton solution, or NaN when it did not converge).
-    bool invert_cell(Eigen::Index i, Eigen::Index j, double x, double y, double& a, double& b) const;
-    /// The grid position of (x, y) when a cell holds it.
-    bool find_cell(double x, double y, double& gi, double& gj) const;
-    /// The nearest point of the grid to (x, y) that no cell holds: its cell and fractions.
-    void nearest_cell(double x, double y, Eigen::Index& i, Eigen::Index& j, double& a, double& b) const;
     [[noreturn, gnu::cold, gnu::noinline]] void throw_outside(double x, double y, double t, bool in_space) const;
 
-    Eigen::MatrixXd px_, py_;
     OutOfDomain policy_;
+    detail::CellLocator locator_;
     detail::GriddedValues values_;
-    // Cell lookup: a regular lattice of buckets over the grid's bounding box, each listing the
-    // cells whose bounding boxes overlap it (compressed rows: cells_[start_[b] .. start_[b+1])).
-    double x0_ = 0.0, y0_ = 0.0, bucket_ = 1.0;
-    Eigen::Index nbx_ = 1, nby_ = 1;
-    std::vector<int> start_, cells_;
 };
 
 }  // namespace auvplan
