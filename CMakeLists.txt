@@ -39,6 +39,7 @@ endif()
 configure_file(cmake/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/auvplan/version.hpp @ONLY)
 
 add_library(auvplan
+  cpp/src/bathymetry.cpp
   cpp/src/bspline.cpp
   cpp/src/cell_locator.cpp
   cpp/src/current.cpp
@@ -50,8 +51,10 @@ add_library(auvplan
   cpp/src/local_planner.cpp
   cpp/src/mission.cpp
   cpp/src/nlopt_solver.cpp
+  cpp/src/obstacles.cpp
   cpp/src/optimizer.cpp
   cpp/src/path_problem.cpp
+  cpp/src/polygon_index.cpp
   cpp/src/reference_planner.cpp
   cpp/src/route_planner.cpp
   cpp/src/route_search.cpp

@@ -10,6 +10,7 @@ pybind11_add_module(_core MODULE
   bind_kinematics.cpp
   bind_local_planner.cpp
   bind_mission.cpp
+  bind_obstacles.cpp
   bind_optimizer.cpp
   bind_reference_planner.cpp
   bind_route_planner.cpp

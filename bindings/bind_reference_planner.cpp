@@ -26,14 +26,15 @@ void bind_reference_planner(py::module_& m) {
         .def_readwrite("window_margin", &ReferencePlannerOptions::window_margin)
         .def_readwrite("start_time", &ReferencePlannerOptions::start_time)
         .def_readwrite("samples_per_move", &ReferencePlannerOptions::samples_per_move)
-        .def_readwrite("relax_sweeps", &ReferencePlannerOptions::relax_sweeps);
+        .def_readwrite("relax_sweeps", &ReferencePlannerOptions::relax_sweeps)
+        .def_readwrite("clearance", &ReferencePlannerOptions::clearance);
 
     const ReferencePlannerOptions d;
     m.def(
         "reference_path",
         [](py::object start, py::object goal, const CurrentField& field, py::object speed, py::object grid_cells,
            py::object stencil_radius, py::object window_margin, py::object start_time, py::object samples_per_move,
-           py::object relax_sweeps) {
+           py::object relax_sweeps, py::object clearance) {
             const Eigen::Vector3d a = to_vector(start, "start", 3), b = to_vector(goal, "goal", 3);
             const double v = to_double(speed, "speed");
             ReferencePlannerOptions o;
@@ -43,6 +44,7 @@ void bind_reference_planner(py::module_& m) {
             o.start_time = to_double(start_time, "start_time");
             o.samples_per_move = static_cast<int>(to_long(samples_per_move, "samples_per_move"));
             o.relax_sweeps = static_cast<int>(to_long(relax_sweeps, "relax_sweeps"));
+            o.clearance = to_double(clearance, "clearance");
             py::gil_scoped_release release;
             return plan_reference_path(a, b, field, v, o);
         },
@@ -50,5 +52,6 @@ void bind_reference_planner(py::module_& m) {
         py::arg("grid_cells") = d.grid_cells, py::arg("stencil_radius") = d.stencil_radius,
         py::arg("window_margin") = d.window_margin, py::arg("start_time") = d.start_time,
         py::arg("samples_per_move") = d.samples_per_move, py::arg("relax_sweeps") = d.relax_sweeps,
+        py::arg("clearance") = d.clearance,
         "Near time-optimal leg start -> goal (physical model) by lattice Dijkstra, shortcuts and relaxation");
 }

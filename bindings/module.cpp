@@ -9,6 +9,7 @@ void bind_error(py::module_& m);
 void bind_units(py::module_& m);
 void bind_vehicle(py::module_& m);
 void bind_current(py::module_& m);
+void bind_obstacles(py::module_& m);
 void bind_graph(py::module_& m);
 void bind_bspline(py::module_& m);
 void bind_kinematics(py::module_& m);
@@ -26,6 +27,7 @@ PYBIND11_MODULE(_core, m) {
     bind_units(m);
     bind_vehicle(m);
     bind_current(m);
+    bind_obstacles(m);
     bind_graph(m);
     bind_bspline(m);
     bind_kinematics(m);

@@ -151,7 +151,11 @@ PathCost evaluate(const Eigen::Ref<const Eigen::MatrixX3d>& points, const Curren
                 s_prev = kUnreachableSpeedFraction * V;
             }
         }
-        if (check_samples) check_sample(k + 1, t_eff);
+        if (check_samples) {
+            check_sample(k + 1, t_eff);
+            const Eigen::Vector3d a = points.row(k).transpose(), b = points.row(k + 1).transpose();
+            if (!field.segment_clear(a, b)) note_no_data(0.5 * (a + b), t_eff);
+        }
         time(k + 1) = reachable ? t : kInf;
         effective_time(k + 1) = t_eff;
     }

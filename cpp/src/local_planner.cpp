@@ -30,6 +30,24 @@ bool better(const PathEvaluation& a, const PathEvaluation& b) {
     return rank(a) == 0 ? a.travel_time < b.travel_time : a.cost < b.cost;
 }
 
+bool better(const LocalPath& a, const LocalPath& b) {
+    auto rank = [](const LocalPath& p) { return p.feasible ? 0 : (std::isfinite(p.travel_time) ? 1 : 2); };
+    if (rank(a) != rank(b)) return rank(a) < rank(b);
+    return rank(a) == 0 ? a.travel_time < b.travel_time : a.cost < b.cost;
+}
+
+/// Fields with land or obstacles: the lattice's cells along the window's longer side, and how
+/// far (relative) the spline may trail the lattice path before more control points are tried.
+constexpr int kObstacleGridCells = 128;
+constexpr double kObstacleSlack = 0.003;
+
+/// The lattice spacing the reference planner will use for this leg (its window over its cells).
+double obstacle_spacing(const Eigen::Vector3d& start, const Eigen::Vector3d& goal, const ReferencePlannerOptions& r) {
+    const Eigen::Vector2d d = (goal - start).head<2>().cwiseAbs();
+    const double L = d.norm(), m = r.window_margin * L;
+    return std::max({d.x() + 2 * m, d.y() + 2 * m, L}) / r.grid_cells;
+}
+
 std::string describe_violations(const Violations& v) {
     std::string s;
     auto add = [&](const char* name, double value, const char* unit) {
@@ -112,12 +130,49 @@ LocalPath LocalPathPlanner::plan(const Eigen::Vector3d& start, const Eigen::Vect
                                  const Vehicle& vehicle) const {
     const auto clock_start = std::chrono::steady_clock::now();
     const LocalPathOptions& o = options_;
-    const LocalPathProblem problem(start, goal, field, vehicle, o.problem);
     const double t0 = o.problem.cost.start_time;
     if (field.policy() == OutOfDomain::Error && (t0 < field.time_begin() || t0 > field.time_end()))
         throw DomainError("the leg starts at t = " + detail::to_text(t0) + " s, outside the current data's times [" +
                           detail::to_text(field.time_begin()) + ", " + detail::to_text(field.time_end()) +
                           "] s (out_of_domain = 'clamp' holds the nearest snapshot instead)");
+    LocalPath first = search(o, start, goal, field, vehicle);
+    // Open water (the straight leg is clear and the search found a feasible path): done, as fast
+    // as ever.
+    if (!field.has_gaps() || !o.reference_seed || (std::isfinite(first.straight_time) && first.feasible)) {
+        first.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - clock_start).count();
+        return first;
+    }
+    // Land or obstacles in the way: the way around comes from the lattice, searched finely enough
+    // for the passages and kept clear of the obstacles by about a cell, so that the smoother
+    // B-spline fitted to it does not cut a corner into them. A spline of 8 control points may
+    // still be too stiff for a winding passage: more are tried while the result trails the
+    // lattice path. The first search's answer stays in the running.
+    LocalPathOptions g = o;
+    g.reference.grid_cells = std::max(o.reference.grid_cells, kObstacleGridCells);
+    g.reference.stencil_radius = std::max(o.reference.stencil_radius, 3);
+    g.reference.relax_sweeps = std::max(o.reference.relax_sweeps, 10);
+    g.reference.clearance = std::max(o.reference.clearance, 0.75 * obstacle_spacing(start, goal, g.reference));
+    LocalPath best = search(g, start, goal, field, vehicle);
+    long evaluations = first.evaluations + best.evaluations;
+    if (better(first, best)) best = std::move(first);
+    for (int factor : {2, 3}) {
+        const bool trails = !best.feasible || !(best.travel_time <= best.reference_time * (1.0 + kObstacleSlack));
+        if (!trails || !std::isfinite(best.reference_time)) break;
+        LocalPathOptions more = g;
+        more.problem.control_points = o.problem.control_points * factor;
+        if (std::isfinite(best.travel_time)) more.initial_path = best.points;
+        LocalPath next = search(more, start, goal, field, vehicle);
+        evaluations += next.evaluations;
+        if (better(next, best)) best = std::move(next);
+    }
+    best.evaluations = evaluations;
+    best.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - clock_start).count();
+    return best;
+}
+
+LocalPath LocalPathPlanner::search(const LocalPathOptions& o, const Eigen::Vector3d& start, const Eigen::Vector3d& goal,
+                                   const CurrentField& field, const Vehicle& vehicle) {
+    const LocalPathProblem problem(start, goal, field, vehicle, o.problem);
     const int d = problem.dimension();
     LocalPath out;
     out.seed = o.settings.foa.seed;
@@ -150,7 +205,9 @@ LocalPath LocalPathPlanner::plan(const Eigen::Vector3d& start, const Eigen::Vect
         ReferencePlannerOptions ro = o.reference;
         ro.start_time = o.problem.cost.start_time;
         const bool had_reachable = reachable_seed();
-        for (int level = 0; level < 3; ++level) {
+        // Refined lattices are dear where every move is checked against obstacles: one level there.
+        const int levels = field.has_gaps() ? 2 : 3;
+        for (int level = 0; level < levels; ++level) {
             const ReferencePath ref = plan_reference_path(start, goal, field, vehicle.speed, ro);
             out.reference_time = ref.travel_time;
             reference_message = ref.reachable ? "" : ref.message;
@@ -255,7 +312,6 @@ LocalPath LocalPathPlanner::plan(const Eigen::Vector3d& start, const Eigen::Vect
                                 detail::to_text(out.violations.current) + " m/s on the best one"
                           : reference_message;
     }
-    out.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - clock_start).count();
     return out;
 }
 

@@ -24,6 +24,9 @@ struct MovePricer {
     double depth;       // the leg's mean depth, where the current is read (m)
     double spacing;     // lattice spacing h (m): sets how finely long moves are sampled
     int samples_per_h;
+    bool gaps;          // the field has obstacles or land: moves are checked exactly too
+    double clearance;   // and kept this far from them (m), away from the leg's ends
+    Eigen::Vector2d start, goal;
 
     /// Time to go from a to b (horizontal points) leaving at t0; +inf when the current wins.
     double time(const Eigen::Vector2d& a, const Eigen::Vector2d& b, double t0) const {
@@ -33,6 +36,16 @@ struct MovePricer {
         const Eigen::Vector3d d = Eigen::Vector3d(delta.x(), delta.y(), slope * l).normalized();
         const double dl3 = std::sqrt(l * l + slope * slope * l * l);
         const int n = std::max(samples_per_h, static_cast<int>(std::ceil(l / spacing)) * samples_per_h);
+        if (gaps) {
+            const Eigen::Vector3d A(a.x(), a.y(), depth), B(b.x(), b.y(), depth);
+            if (!field.segment_clear(A, B)) return kInf;  // through an obstacle
+            const double near = 2.0 * clearance;
+            if (clearance > 0.0 && (a - start).norm() > near && (a - goal).norm() > near && (b - start).norm() > near &&
+                (b - goal).norm() > near) {
+                const Eigen::Vector3d n(-delta.y() / l * clearance, delta.x() / l * clearance, 0.0);
+                if (!field.segment_clear(A + n, B + n) || !field.segment_clear(A - n, B - n)) return kInf;
+            }
+        }
         double t = t0;
         for (int k = 0; k < n; ++k) {
             const Eigen::Vector2d mid = a + delta * ((k + 0.5) / n);
@@ -53,6 +66,11 @@ std::vector<std::pair<int, int>> stencil(int radius) {
 }
 }  // namespace
 
+namespace {
+ReferencePath plan_once(const Eigen::Vector3d& start, const Eigen::Vector3d& goal, const CurrentField& field,
+                        double speed, const ReferencePlannerOptions& options);
+}  // namespace
+
 void ReferencePlannerOptions::validate() const {
     if (grid_cells < 4) detail::fail_argument("grid_cells", grid_cells, "must be at least 4");
     if (stencil_radius < 1 || stencil_radius > 16)
@@ -61,11 +79,26 @@ void ReferencePlannerOptions::validate() const {
     detail::require_finite("start_time", start_time);
     if (samples_per_move < 1) detail::fail_argument("samples_per_move", samples_per_move, "must be at least 1");
     if (relax_sweeps < 0) detail::fail_argument("relax_sweeps", relax_sweeps, "must be non-negative");
+    detail::require_non_negative("clearance", clearance);
 }
 
 ReferencePath plan_reference_path(const Eigen::Vector3d& start, const Eigen::Vector3d& goal, const CurrentField& field,
                                   double speed, const ReferencePlannerOptions& options) {
     options.validate();
+    ReferencePath out = plan_once(start, goal, field, speed, options);
+    if (!out.reachable && options.clearance > 0.0 && field.has_gaps()) {  // no path keeps the clearance
+        ReferencePlannerOptions tight = options;
+        tight.clearance = 0.0;
+        const long searched = out.lattice_nodes;
+        out = plan_once(start, goal, field, speed, tight);
+        out.lattice_nodes += searched;
+    }
+    return out;
+}
+
+namespace {
+ReferencePath plan_once(const Eigen::Vector3d& start, const Eigen::Vector3d& goal, const CurrentField& field,
+                        double speed, const ReferencePlannerOptions& options) {
     detail::require_positive("speed", speed);
     if (!start.allFinite()) detail::fail_argument("start", "non-finite", "must be finite");
     if (!goal.allFinite()) detail::fail_argument("goal", "non-finite", "must be finite");
@@ -104,7 +137,7 @@ ReferencePath plan_reference_path(const Eigen::Vector3d& start, const Eigen::Vec
         return Eigen::Vector2d(s2.x() + (node % nx + i0) * h, s2.y() + (node / nx + j0) * h);
     };
     const MovePricer pricer{field, speed, (goal.z() - start.z()) / L, 0.5 * (start.z() + goal.z()), h,
-                            options.samples_per_move};
+                            options.samples_per_move, field.has_gaps(), options.clearance, s2, g2};
     const auto moves = stencil(options.stencil_radius);
     const double goal_reach = (options.stencil_radius + 1) * h;
 
@@ -260,5 +293,7 @@ ReferencePath plan_reference_path(const Eigen::Vector3d& start, const Eigen::Vec
     points.row(0) = start.transpose();
     return finish(points);
 }
+
+}  // namespace
 
 }  // namespace auvplan

@@ -108,6 +108,45 @@ class CurvilinearCurrentField(CurrentField):
     ) -> None: ...
     def grid_position(self, points: ArrayLike) -> FloatArray: ...
 
+class Bathymetry:
+    resolution: float
+    px: FloatArray
+    py: FloatArray
+    depths: FloatArray
+    def __init__(self, x: ArrayLike, y: ArrayLike, depth: ArrayLike) -> None: ...
+    def depth(self, points: ArrayLike) -> FloatArray: ...
+
+class NoGoZone:
+    rings: list[FloatArray]
+    min_depth: float
+    max_depth: float
+    name: str
+    def __init__(
+        self, rings: Sequence[ArrayLike], *, min_depth: float = ..., max_depth: float = ..., name: str = ""
+    ) -> None: ...
+
+class Obstacles:
+    zones: list[NoGoZone]
+    bathymetry: Optional[Bathymetry]
+    min_altitude: float
+    max_depth: float
+    def __init__(
+        self,
+        zones: Sequence[NoGoZone] = (),
+        *,
+        bathymetry: Optional[Bathymetry] = None,
+        min_altitude: float = 0.0,
+        max_depth: float = ...,
+    ) -> None: ...
+    def blocked(self, points: ArrayLike) -> npt.NDArray[np.bool_]: ...
+    def reason(self, point: ArrayLike) -> str: ...
+    def segment_blocked(self, a: ArrayLike, b: ArrayLike) -> bool: ...
+
+class ObstructedField(CurrentField):
+    field: CurrentField
+    obstacles: Obstacles
+    def __init__(self, field: CurrentField, obstacles: Obstacles) -> None: ...
+
 EdgeTimes = Union[ArrayLike, Callable[[int, int], float]]
 
 class OperatingGraph:
@@ -206,6 +245,7 @@ class ReferencePlannerOptions:
     start_time: float
     samples_per_move: int
     relax_sweeps: int
+    clearance: float
     def __init__(self) -> None: ...
 
 def reference_path(
@@ -220,6 +260,7 @@ def reference_path(
     start_time: float = 0.0,
     samples_per_move: int = 2,
     relax_sweeps: int = 40,
+    clearance: float = 0.0,
 ) -> ReferencePath: ...
 
 class IterationLog:

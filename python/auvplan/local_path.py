@@ -59,7 +59,7 @@ def plan_local_path(
         the window in leg lengths, depth_margin (m, 0: depth not optimised), map_bounds
         ((x_min, x_max, y_min, y_max[, z_min, z_max])), weight_surge ... weight_current (eq. 7),
         reference_seed (True: a coarse lattice reference path seeds the search), reference_grid_cells,
-        reference_stencil_radius, reference_window_margin, reference_relax_sweeps,
+        reference_stencil_radius, reference_window_margin, reference_relax_sweeps, reference_clearance,
         reference_samples_per_move, polish ("nlopt:LN_SBPLX", None for none), polish_evaluations,
         spread_candidates, initial_path ((m,3) array or a LocalPath: warm start), output_samples,
         and the solver's own options (foa: population, iterations, beta0, gamma, alpha0, kappa,

@@ -1,5 +1,6 @@
 #pragma once
 // Everything public in one include.
+#include "auvplan/bathymetry.hpp"
 #include "auvplan/bspline.hpp"
 #include "auvplan/current.hpp"
 #include "auvplan/curvilinear_current.hpp"
@@ -10,6 +11,7 @@
 #include "auvplan/local_planner.hpp"
 #include "auvplan/mission.hpp"
 #include "auvplan/nlopt_solver.hpp"
+#include "auvplan/obstacles.hpp"
 #include "auvplan/optimizer.hpp"
 #include "auvplan/path_problem.hpp"
 #include "auvplan/reference_planner.hpp"

@@ -42,6 +42,13 @@ public:
     /// True when sample() can be NaN somewhere (land, missing data, no data outside the field):
     /// path evaluation then checks every sample as well as every segment.
     virtual bool has_gaps() const { return false; }
+    /// False when the straight segment a -> b (x, y, depth) crosses something forbidden that
+    /// sample() at points might miss (a thin obstacle between two samples); true by default.
+    virtual bool segment_clear(const Eigen::Vector3d& a, const Eigen::Vector3d& b) const {
+        (void)a;
+        (void)b;
+        return true;
+    }
     /// What the field does outside its data (analytic fields have data everywhere: Clamp).
     virtual OutOfDomain policy() const { return OutOfDomain::Clamp; }
     /// The first and last time the field has data for (s): ±inf for steady or analytic fields.

@@ -100,6 +100,10 @@ public:
     const LocalPathOptions& options() const { return options_; }
 
 private:
+    /// One search with these options: seeds, the solver, the polish.
+    static LocalPath search(const LocalPathOptions& options, const Eigen::Vector3d& start, const Eigen::Vector3d& goal,
+                            const CurrentField& field, const Vehicle& vehicle);
+
     LocalPathOptions options_;
 };
 

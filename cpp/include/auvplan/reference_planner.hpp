@@ -26,6 +26,10 @@ struct ReferencePlannerOptions {
     int samples_per_move = 2;
     /// Sweeps of the off-lattice relaxation of the path's vertices (0: lattice path + shortcuts).
     int relax_sweeps = 40;
+    /// On fields with obstacles or land: how far (m) the path keeps from them, away from the
+    /// leg's ends (moves are checked along two parallel tracks this far on either side); when no
+    /// path keeps it, the search is repeated without. 0: none.
+    double clearance = 0.0;
 
     void validate() const;
 };
