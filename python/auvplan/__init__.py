@@ -3,7 +3,7 @@
 Everything is SI (m, s, m/s, rad) unless a name says otherwise; arrays are numpy.
 """
 
-from . import currents, export, units, waypoints
+from . import currents, export, obstacles, units, waypoints
 from ._core import (
     AuvplanError,
     BSpline,
@@ -107,6 +107,7 @@ __all__ = [
     "ZermeloCase",
     "check_route",
     "currents",
+    "obstacles",
     "evaluate_path",
     "expected_edge_times",
     "export",

@@ -88,6 +88,14 @@ class Scenario:
     currents_components: str = "auto"
     currents_window: str = "auto"
     currents_margin: float = 20000.0
+    #: Obstacles (paths relative to the TOML file): a GeoJSON of no-go polygons (coastlines,
+    #: islands, zones with optional min_depth / max_depth properties), a bathymetry grid (NetCDF,
+    #: GEBCO elevation or a depth variable) with the minimum altitude above the seabed (m), and the
+    #: maximum operating depth (m, 0: no limit). See auvplan.obstacles.
+    obstacles: str = ""
+    bathymetry: str = ""
+    min_altitude: float = 0.0
+    max_depth: float = 0.0
 
     @staticmethod
     def paper(seed: int = 0) -> "Scenario":
@@ -124,7 +132,10 @@ class Scenario:
                      "currents_out_of_domain", "currents_components", "currents_window"):
             if not isinstance(getattr(self, name), str):
                 raise ValueError(f"{name} = {getattr(self, name)!r}: must be a string")
-        for name in ("currents_resolution", "currents_margin"):
+        for name in ("obstacles", "bathymetry"):
+            if not isinstance(getattr(self, name), str):
+                raise ValueError(f"{name} = {getattr(self, name)!r}: must be a string")
+        for name in ("currents_resolution", "currents_margin", "min_altitude", "max_depth"):
             value = getattr(self, name)
             if isinstance(value, bool) or not isinstance(value, (int, float)) or not (math.isfinite(value) and value >= 0):
                 raise ValueError(f"{name} = {value!r}: must be non-negative and finite")
@@ -275,29 +286,48 @@ class Scenario:
         uv = field.velocity(np.column_stack([gx.ravel(), gy.ravel()]))
         return _core.GridCurrentField(x, y, uv[:, 0].reshape(gx.shape), uv[:, 1].reshape(gx.shape))
 
-    def truth_field(self) -> "_core.GridCurrentField":
+    def _obstructed(self, field: "_core.CurrentField") -> "_core.CurrentField":
+        """The field with the scenario's obstacles, if it has any."""
+        if not (self.obstacles or self.bathymetry or self.max_depth):
+            return field
+        from . import obstacles
+
+        frame = self.frame()
+        try:
+            zones = obstacles.zones_from_geojson(self._path("obstacles"), frame) if self.obstacles else []
+        except ValueError as e:
+            raise ValueError(f"scenario.obstacles: {e}") from None
+        seabed = None
+        if self.bathymetry:
+            try:
+                seabed = obstacles.bathymetry_from_dataset(self._path("bathymetry"), frame)
+            except ValueError as e:
+                raise ValueError(f"scenario.bathymetry: {e}") from None
+        return obstacles.obstruct(field, zones, seabed, self.min_altitude, self.max_depth or math.inf)
+
+    def truth_field(self) -> "_core.CurrentField":
         """The current the vehicle meets: the currents file, or the vortices sampled on the grid
-        (the paper's sampling)."""
+        (the paper's sampling); with the obstacles, if any."""
         self.validate()
         if self.currents:
-            return self._data_field()
-        return self._sampled(self._vortices())
+            return self._obstructed(self._data_field())
+        return self._obstructed(self._sampled(self._vortices()))
 
     def forecast_field(self, seed: Optional[int] = None) -> "_core.GridCurrentField":
         """The current the planners see: the truth, or with forecast_error > 0 the truth's vortices
         perturbed (seeded by `seed`, default the scenario's)."""
         self.validate()
         if self.currents:
-            return self._data_field()
+            return self._obstructed(self._data_field())
         truth = self._vortices()
         if self.forecast_error == 0.0:
-            return self._sampled(truth)
+            return self._obstructed(self._sampled(truth))
         rng = np.random.default_rng(self.seed if seed is None else _options.seed_value(seed))
         e = self.forecast_error
         radii = truth.radii * np.exp(e * rng.standard_normal(len(truth.radii)))
         centers = truth.centers + e * truth.radii[:, None] * rng.standard_normal(truth.centers.shape)
         circulations = truth.circulations * (1.0 + e * rng.standard_normal(len(truth.circulations)))
-        return self._sampled(_core.LambVortexField(centers, radii, circulations))
+        return self._obstructed(self._sampled(_core.LambVortexField(centers, radii, circulations)))
 
     def endpoints(self, graph: "_core.OperatingGraph") -> tuple:
         """Start and target: the named waypoints, or the node nearest the south-west corner of the

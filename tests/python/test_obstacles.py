@@ -1,0 +1,100 @@
+"""Obstacles as data: GeoJSON no-go zones, GEBCO-style bathymetry, and missions that keep out of
+them, checked against the input geometry with a point-in-polygon test written here."""
+
+import json
+import math
+
+import numpy as np
+import pytest
+
+import auvplan as ap
+
+
+def inside(ring, pts):
+    """Even-odd ray casting, independent of the library."""
+    x, y = pts[:, 0], pts[:, 1]
+    out = np.zeros(len(pts), bool)
+    n = len(ring)
+    for k in range(n):
+        (x0, y0), (x1, y1) = ring[k], ring[(k + 1) % n]
+        crosses = (y0 > y) != (y1 > y)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            xc = x0 + (y - y0) / (y1 - y0) * (x1 - x0)
+        out ^= crosses & (x < xc)
+    return out
+
+
+def island(cx, cy, r, n=48):
+    a = np.linspace(0, 2 * np.pi, n, endpoint=False)
+    return np.column_stack([cx + r * np.cos(a), cy + r * np.sin(a)])
+
+
+def test_zones_from_geojson_in_metres_and_degrees():
+    ring = island(0.0, 0.0, 1000.0)
+    doc = {"type": "FeatureCollection", "features": [
+        {"type": "Feature", "properties": {"name": "rock"},
+         "geometry": {"type": "Polygon", "coordinates": [ring.tolist()]}},
+        {"type": "Feature", "properties": {"name": "lane", "min_depth": 0, "max_depth": 15},
+         "geometry": {"type": "MultiPolygon", "coordinates": [[island(5000, 0, 500).tolist()]]}},
+        {"type": "Feature", "properties": {}, "geometry": {"type": "Point", "coordinates": [0, 0]}}]}
+    zones = ap.obstacles.zones_from_geojson(doc)
+    assert [z.name for z in zones] == ["rock", "lane"] and zones[1].max_depth == 15.0
+    obs = ap.Obstacles(zones)
+    assert obs.blocked([[0, 0, 50], [5000, 0, 10]]).tolist() == [True, True]
+    assert obs.blocked([[5000, 0, 30], [3000, 0, 5]]).tolist() == [False, False]
+    assert "'lane'" in obs.reason([5000, 0, 10])
+    frame = ap.LocalFrame(44.0, -4.0)
+    lonlat = {"type": "FeatureCollection", "features": [
+        {"type": "Feature", "properties": {}, "geometry": {"type": "Polygon", "coordinates": [
+            [[-4.01, 43.99], [-3.99, 43.99], [-3.99, 44.01], [-4.01, 44.01]]]}}]}
+    z = ap.obstacles.zones_from_geojson(lonlat, frame)[0]
+    assert np.abs(z.rings[0]).max() == pytest.approx(1112.0, rel=0.01)  # 0.01° of latitude in metres
+    for bad, match in (({"type": "Point"}, "FeatureCollection"),
+                       ({"type": "FeatureCollection", "features": []}, "no Polygon"),
+                       ({"type": "FeatureCollection", "features": [{"geometry": {"type": "Polygon",
+                                                                                  "coordinates": [[[0, 0], [1, 1]]]}}]},
+                        "at least 3")):
+        with pytest.raises(ValueError, match=match):
+            ap.obstacles.zones_from_geojson(bad)
+
+
+def test_gebco_style_bathymetry(tmp_path):
+    xr = pytest.importorskip("xarray")
+    lon = np.arange(-4.2, -3.79, 0.01)
+    lat = np.arange(43.8, 44.21, 0.01)
+    LON, LAT = np.meshgrid(lon, lat)
+    elevation = -200.0 + 2000.0 * (LON + 4.0)  # deeper to the west; land east of -3.9
+    xr.Dataset({"elevation": (("lat", "lon"), elevation, {"units": "m"})},
+               coords={"lat": ("lat", lat, {"units": "degrees_north"}),
+                       "lon": ("lon", lon, {"units": "degrees_east"})}).to_netcdf(tmp_path / "gebco.nc")
+    frame = ap.LocalFrame(44.0, -4.0)
+    b = ap.obstacles.bathymetry_from_dataset(tmp_path / "gebco.nc", frame)
+    assert b.depth([[0.0, 0.0]])[0] == pytest.approx(200.0, rel=1e-3)
+    obs = ap.Obstacles(bathymetry=b, min_altitude=10.0)
+    assert not obs.blocked([[0.0, 0.0, 185.0]])[0] and obs.blocked([[0.0, 0.0, 195.0]])[0]
+    x_land, _ = frame.to_xy(-3.85, 44.0)
+    assert "land" in obs.reason([float(x_land), 0.0, 1.0])
+
+
+def test_a_scenario_with_islands_never_flies_into_them(tmp_path):
+    rings = [island(4000, 4500, 900), island(7000, 6500, 700)]
+    (tmp_path / "islands.geojson").write_text(json.dumps({"type": "FeatureCollection", "features": [
+        {"type": "Feature", "properties": {"name": f"island {k}"},
+         "geometry": {"type": "Polygon", "coordinates": [r.tolist()]}} for k, r in enumerate(rings)]}))
+    (tmp_path / "s.toml").write_text('[scenario]\nobstacles = "islands.geojson"\nseed = 3\n')
+    s = ap.Scenario.load(tmp_path / "s.toml")
+    field = s.truth_field()
+    assert isinstance(field, ap.ObstructedField)
+    report = ap.run_mission(s, seed=1, path_iterations=20)
+    assert report.status in ("completed", "infeasible_start", "battery_exhausted"), report.message
+    flown = [leg for leg in report.legs if np.isfinite(leg.actual_time)]
+    for leg in flown:
+        for ring in rings:
+            assert not inside(ring, leg.path[:, :2]).any()
+    # Every graph edge whose straight line crosses an island is never planned on.
+    graph = s.graph()
+    times = ap.expected_edge_times(graph, s.vehicle(), field=field)
+    for k, (a, b) in enumerate(graph.edges):
+        line = np.linspace(graph.positions[a], graph.positions[b], 400)
+        if any(inside(r, line[:, :2]).any() for r in rings):
+            assert np.isinf(times[k]).all()
