@@ -52,6 +52,10 @@ struct MovePricer {
             const double s = ground_speed(d, field.sample(mid.x(), mid.y(), depth, t), speed);
             if (!(s > 0.0)) return kInf;
             t += dl3 / n / s;
+            if (gaps) {  // every piece's end too, as path evaluation reads the samples themselves
+                const Eigen::Vector2d end = a + delta * (static_cast<double>(k + 1) / n);
+                if (!field.sample(end.x(), end.y(), depth, t).allFinite()) return kInf;
+            }
         }
         return t - t0;
     }

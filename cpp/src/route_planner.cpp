@@ -8,6 +8,7 @@
 
 #include "auvplan/detail/check.hpp"
 #include "auvplan/detail/random.hpp"
+#include "auvplan/reference_planner.hpp"
 #include "route_search.hpp"
 
 namespace auvplan {
@@ -66,6 +67,20 @@ double route_time_fit_cost(double route_time, double battery_time) {
     return std::abs(route_time - battery_time) * std::max(0.0, route_time / battery_time);
 }
 
+namespace {
+/// The fastest way from a to b round what blocks the straight line: a lattice reference path
+/// (inf when there is none within its window).
+double detour_time(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const CurrentField& field, double speed) {
+    ReferencePlannerOptions o;
+    o.grid_cells = 64;
+    o.stencil_radius = 3;
+    o.relax_sweeps = 10;
+    o.window_margin = 0.6;
+    if ((b - a).head<2>().norm() == 0.0) return std::numeric_limits<double>::infinity();
+    return plan_reference_path(a, b, field, speed, o).travel_time;
+}
+}  // namespace
+
 Eigen::MatrixX2d expected_edge_times(const OperatingGraph& graph, const Vehicle& vehicle, CostModel model,
                                      const CurrentField* field, const Eigen::VectorXd& delays) {
     vehicle.validate();
@@ -87,6 +102,13 @@ Eigen::MatrixX2d expected_edge_times(const OperatingGraph& graph, const Vehicle&
             const int samples = std::max(8, static_cast<int>(std::ceil((b - a).norm() / 100.0)));  // every 100 m
             times(k, 0) = straight_leg_time(a, b, *field, vehicle.speed, 0.0, samples) + delay;
             times(k, 1) = straight_leg_time(b, a, *field, vehicle.speed, 0.0, samples) + delay;
+            // Land or obstacles across the straight line: the time of the way around (a lattice
+            // search), so that the route planner neither uses an edge through land nor takes a
+            // coastal edge for impossible. An edge with no way round stays infinite.
+            if (field->has_gaps()) {
+                if (!std::isfinite(times(k, 0))) times(k, 0) = detour_time(a, b, *field, vehicle.speed) + delay;
+                if (!std::isfinite(times(k, 1))) times(k, 1) = detour_time(b, a, *field, vehicle.speed) + delay;
+            }
         }
     }
     return times;

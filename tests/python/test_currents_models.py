@@ -110,10 +110,16 @@ def test_a_mission_on_a_masked_coast_never_touches_land(tmp_path):
     for leg in report.legs:
         if np.isfinite(leg.actual_time):
             assert np_on_land(leg.path, field, mask) == 0
-    # Edges whose straight line crosses land have infinite expected times.
+    # Edges whose straight line crosses land get the time of the way round (water connects every
+    # waypoint here): finite, and longer than the straight line in this current would take.
     crossing = [k for k, (a, b) in enumerate(edges)
                 if np_on_land(np.linspace(pos[a], pos[b], 200), field, mask) > 0]
-    assert crossing and all(np.isinf(times[k]).all() for k in crossing)
+    speed = ap.Vehicle.paper().speed
+    assert crossing
+    for k in crossing:
+        a, b = edges[k]
+        assert np.isfinite(times[k]).all()
+        assert (times[k] > np.linalg.norm(pos[b] - pos[a]) / (speed + 0.35)).all()
 
 
 def test_croco_names_with_a_grid_file(tmp_path):

@@ -91,10 +91,12 @@ def test_a_scenario_with_islands_never_flies_into_them(tmp_path):
     for leg in flown:
         for ring in rings:
             assert not inside(ring, leg.path[:, :2]).any()
-    # Every graph edge whose straight line crosses an island is never planned on.
-    graph = s.graph()
-    times = ap.expected_edge_times(graph, s.vehicle(), field=field)
-    for k, (a, b) in enumerate(graph.edges):
-        line = np.linspace(graph.positions[a], graph.positions[b], 400)
-        if any(inside(r, line[:, :2]).any() for r in rings):
-            assert np.isinf(times[k]).all()
+    # An edge whose straight line crosses an island gets the time of the way around: finite
+    # (there is water round the island), and within what the way round the island takes with the
+    # scenario's current (peak half the vehicle's speed) for or against the vehicle all along.
+    across = ap.OperatingGraph([[2500.0, 4500.0, 10.0], [5500.0, 4500.0, 10.0]], [[0, 1]])
+    t = ap.expected_edge_times(across, s.vehicle(), field=field)[0]
+    speed = s.vehicle().speed
+    round_island = 2 * math.sqrt(1500.0 ** 2 - 900.0 ** 2) + 900.0 * (math.pi - 2 * math.acos(900.0 / 1500.0))
+    assert np.isfinite(t).all()
+    assert (t > round_island / (1.5 * speed)).all() and (t < round_island / (0.5 * speed)).all()
