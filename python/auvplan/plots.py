@@ -91,6 +91,7 @@ def plot_field(
     else:
         s = ax.streamplot(xs, ys, u, v, color=speed, cmap="viridis", density=1.2)
         fig.colorbar(s.lines, ax=ax, label="current speed (m/s)")
+    _draw_zones(ax, field)
     for i, p in enumerate(tracks):
         label = labels[i] if labels is not None else None
         line = ax.plot(p[:, 0], p[:, 1], lw=2, label=label)[0]
@@ -105,6 +106,25 @@ def plot_field(
     if labels is not None:
         ax.legend(loc="best")
     return _finish(fig, save)
+
+
+def _draw_zones(ax, field) -> None:
+    """An ObstructedField's no-go zones as grey areas (holes left open), outlined; zones that hold
+    only between two depths hatched."""
+    if not isinstance(field, _core.ObstructedField):
+        return
+    from matplotlib.patches import PathPatch
+    from matplotlib.path import Path as MplPath
+
+    for zone in field.obstacles.zones:
+        verts, codes = [], []
+        for ring in zone.rings:
+            closed = np.vstack([ring, ring[:1]])
+            verts.extend(closed.tolist())
+            codes.extend([MplPath.MOVETO] + [MplPath.LINETO] * (len(ring) - 1) + [MplPath.CLOSEPOLY])
+        partial = np.isfinite(zone.min_depth) or np.isfinite(zone.max_depth)
+        ax.add_patch(PathPatch(MplPath(verts, codes), facecolor="0.75" if not partial else "none",
+                               edgecolor="0.35", hatch="//" if partial else None, lw=1, zorder=3))
 
 
 # The paper's Fig. 3b shows v_x, v_y, θ and ψ; the physical model adds the crab angle and the

@@ -54,3 +54,15 @@ def test_bad_plot_input():
         plots.plot_field(ap.UniformCurrentField(0, 0), [np.zeros(3)], extent=(0, 1, 0, 1))
     with pytest.raises(ValueError, match="path"):
         plots.plot_convergence("not a path")
+
+
+def test_field_with_obstacles_draws_the_zones(tmp_path):
+    a = np.linspace(0, 2 * np.pi, 32, endpoint=False)
+    ring = np.column_stack([5000 + 800 * np.cos(a), 5000 + 800 * np.sin(a)])
+    field = ap.obstacles.obstruct(ap.UniformCurrentField(0.2, 0.0),
+                                  [ap.NoGoZone([ring], name="island"),
+                                   ap.NoGoZone([ring + 2500.0], max_depth=15.0, name="lane")])
+    leg = ap.plan_local_path([2000, 5000, 10], [8000, 5000, 10], field, ap.Vehicle.paper(), seed=1)
+    fig = plots.plot_field(field, [leg], extent=(0, 10000, 0, 10000), save=tmp_path / "zones.png")
+    ax = fig.axes[0]
+    assert len(ax.patches) == 2 and (tmp_path / "zones.png").stat().st_size > 0
