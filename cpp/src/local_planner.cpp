@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <string>
 
 #include "auvplan/detail/check.hpp"
@@ -47,6 +48,47 @@ double obstacle_spacing(const Eigen::Vector3d& start, const Eigen::Vector3d& goa
     const double L = d.norm(), m = r.window_margin * L;
     return std::max({d.x() + 2 * m, d.y() + 2 * m, L}) / r.grid_cells;
 }
+
+/// A steady field with gaps as the lattice reference sees it: its current sampled on a regular
+/// grid over the lattice's window (half the lattice spacing; NaN nodes are land, by the grid's
+/// land rule), its obstacles' exact segment tests kept. Cheap to read where the field is dear
+/// (analytic vortices under polygons); the fitted seed is then evaluated in the field itself.
+class LatticeCopy final : public CurrentField {
+public:
+    LatticeCopy(const CurrentField& field, const Eigen::Vector3d& start, const Eigen::Vector3d& goal,
+                const ReferencePlannerOptions& r)
+        : field_(field), grid_(sample(field, start, goal, r)) {}
+    using CurrentField::velocity;
+    Velocity2 velocity(double x, double y, double z, double t) const override { return grid_.sample(x, y, z, t); }
+    bool segment_clear(const Eigen::Vector3d& a, const Eigen::Vector3d& b) const override {
+        return field_.segment_clear(a, b);
+    }
+    bool has_gaps() const override { return true; }
+
+private:
+    static GridCurrentField sample(const CurrentField& f, const Eigen::Vector3d& start, const Eigen::Vector3d& goal,
+                                   const ReferencePlannerOptions& r) {
+        const Eigen::Vector2d s = start.head<2>(), g = goal.head<2>();
+        const double L = (g - s).norm(), m = r.window_margin * L + 4.0 * obstacle_spacing(start, goal, r);
+        const double h = 0.5 * obstacle_spacing(start, goal, r), depth = 0.5 * (start.z() + goal.z());
+        const double x0 = std::min(s.x(), g.x()) - m, y0 = std::min(s.y(), g.y()) - m;
+        const int nx = static_cast<int>(std::ceil((std::max(s.x(), g.x()) + m - x0) / h)) + 1;
+        const int ny = static_cast<int>(std::ceil((std::max(s.y(), g.y()) + m - y0) / h)) + 1;
+        Eigen::VectorXd xs(nx), ys(ny);
+        for (int i = 0; i < nx; ++i) xs(i) = x0 + h * i;
+        for (int j = 0; j < ny; ++j) ys(j) = y0 + h * j;
+        Eigen::MatrixXd u(ny, nx), v(ny, nx);
+        for (int j = 0; j < ny; ++j)
+            for (int i = 0; i < nx; ++i) {
+                const Velocity2 c = f.sample(xs(i), ys(j), depth, r.start_time);
+                u(j, i) = c.x();
+                v(j, i) = c.y();
+            }
+        return GridCurrentField(xs, ys, u, v, OutOfDomain::Error);
+    }
+    const CurrentField& field_;
+    GridCurrentField grid_;
+};
 
 std::string describe_violations(const Violations& v) {
     std::string s;
@@ -152,7 +194,11 @@ LocalPath LocalPathPlanner::plan(const Eigen::Vector3d& start, const Eigen::Vect
     g.reference.stencil_radius = std::max(o.reference.stencil_radius, 3);
     g.reference.relax_sweeps = std::max(o.reference.relax_sweeps, 10);
     g.reference.clearance = std::max(o.reference.clearance, 0.75 * obstacle_spacing(start, goal, g.reference));
-    LocalPath best = search(g, start, goal, field, vehicle);
+    // The lattice reads the current many times over: on a steady field it reads a copy sampled
+    // on a grid of half its spacing instead (the obstacles themselves stay exact).
+    std::unique_ptr<LatticeCopy> copy;
+    if (field.is_steady()) copy = std::make_unique<LatticeCopy>(field, start, goal, g.reference);
+    LocalPath best = search(g, start, goal, field, vehicle, copy.get());
     long evaluations = first.evaluations + best.evaluations;
     if (better(first, best)) best = std::move(first);
     for (int factor : {2, 3}) {
@@ -161,7 +207,7 @@ LocalPath LocalPathPlanner::plan(const Eigen::Vector3d& start, const Eigen::Vect
         LocalPathOptions more = g;
         more.problem.control_points = o.problem.control_points * factor;
         if (std::isfinite(best.travel_time)) more.initial_path = best.points;
-        LocalPath next = search(more, start, goal, field, vehicle);
+        LocalPath next = search(more, start, goal, field, vehicle, copy.get());
         evaluations += next.evaluations;
         if (better(next, best)) best = std::move(next);
     }
@@ -171,7 +217,8 @@ LocalPath LocalPathPlanner::plan(const Eigen::Vector3d& start, const Eigen::Vect
 }
 
 LocalPath LocalPathPlanner::search(const LocalPathOptions& o, const Eigen::Vector3d& start, const Eigen::Vector3d& goal,
-                                   const CurrentField& field, const Vehicle& vehicle) {
+                                   const CurrentField& field, const Vehicle& vehicle, const CurrentField* lattice_field) {
+    const CurrentField& lattice = lattice_field ? *lattice_field : field;
     const LocalPathProblem problem(start, goal, field, vehicle, o.problem);
     const int d = problem.dimension();
     LocalPath out;
@@ -208,7 +255,13 @@ LocalPath LocalPathPlanner::search(const LocalPathOptions& o, const Eigen::Vecto
         // Refined lattices are dear where every move is checked against obstacles: one level there.
         const int levels = field.has_gaps() ? 2 : 3;
         for (int level = 0; level < levels; ++level) {
-            const ReferencePath ref = plan_reference_path(start, goal, field, vehicle.speed, ro);
+            ReferencePath ref = plan_reference_path(start, goal, lattice, vehicle.speed, ro);
+            if (lattice_field && ref.reachable) {  // its time in the exact field, not the lattice's copy
+                PathCostOptions exact;
+                exact.start_time = ro.start_time;
+                ref.travel_time = evaluate_path(ref.points, field, Vehicle::unconstrained(vehicle.speed), exact).travel_time;
+                ref.reachable = std::isfinite(ref.travel_time);
+            }
             out.reference_time = ref.travel_time;
             reference_message = ref.reachable ? "" : ref.message;
             if (ref.reachable) {

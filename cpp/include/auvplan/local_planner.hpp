@@ -100,9 +100,11 @@ public:
     const LocalPathOptions& options() const { return options_; }
 
 private:
-    /// One search with these options: seeds, the solver, the polish.
+    /// One search with these options: seeds, the solver, the polish. The lattice seed reads
+    /// lattice_field when given (a cheaper copy of field), field otherwise.
     static LocalPath search(const LocalPathOptions& options, const Eigen::Vector3d& start, const Eigen::Vector3d& goal,
-                            const CurrentField& field, const Vehicle& vehicle);
+                            const CurrentField& field, const Vehicle& vehicle,
+                            const CurrentField* lattice_field = nullptr);
 
     LocalPathOptions options_;
 };
