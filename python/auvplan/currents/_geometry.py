@@ -5,15 +5,12 @@ east/north by the grid's own angle."""
 
 from __future__ import annotations
 
-import math
 from typing import Optional, Tuple
 
 import numpy as np
 
 from ..frame import LocalFrame
-from ._names import LAT_NAMES, LON_NAMES, classify
-
-_EARTH_RADIUS = 6_371_000.0
+from ._names import classify
 
 
 def length_factor(var, name: str, angular_ok: bool = False) -> float:
@@ -124,18 +121,3 @@ def rotate(u, v, angle):
 def check_lat(name: str, lat: np.ndarray) -> None:
     if np.any(np.abs(lat[np.isfinite(lat)]) > 90.0):
         raise ValueError(f"data: latitude {name!r} has values beyond ±90 degrees")
-
-
-def is_lonlat_name(name: str) -> bool:
-    return name.lower() in LON_NAMES + LAT_NAMES
-
-
-def median_spacing(px: np.ndarray, py: np.ndarray) -> float:
-    """The smaller of the grid's median ξ and η node spacings (m)."""
-    with np.errstate(invalid="ignore"):
-        dx = np.nanmedian(np.hypot(np.diff(px, axis=1), np.diff(py, axis=1)))
-        dy = np.nanmedian(np.hypot(np.diff(px, axis=0), np.diff(py, axis=0)))
-    spacing = float(min(dx, dy))
-    if not (math.isfinite(spacing) and spacing > 0):
-        raise ValueError("data: the grid covers no area once projected")
-    return spacing
