@@ -176,14 +176,6 @@ GridCurrentField::GridCurrentField(Eigen::VectorXd x, Eigen::VectorXd y, Eigen::
     y_step_ = detail::even_step(y_);
 }
 
-double GridCurrentField::time_begin() const {
-    return is_steady() ? -std::numeric_limits<double>::infinity() : values_.t()(0);
-}
-
-double GridCurrentField::time_end() const {
-    return is_steady() ? std::numeric_limits<double>::infinity() : values_.t()(values_.t().size() - 1);
-}
-
 void GridCurrentField::throw_outside(double x, double y, double t) const {
     const Eigen::VectorXd& ts = values_.t();
     throw DomainError("GridCurrentField: point (x = " + detail::to_text(x) + ", y = " + detail::to_text(y) +

@@ -21,14 +21,6 @@ CurvilinearCurrentField::CurvilinearCurrentField(Eigen::MatrixXd px, Eigen::Matr
     values_ = detail::GriddedValues(locator_.px().cols(), locator_.px().rows(), std::move(z), std::move(t), u, v);
 }
 
-double CurvilinearCurrentField::time_begin() const {
-    return is_steady() ? -std::numeric_limits<double>::infinity() : values_.t()(0);
-}
-
-double CurvilinearCurrentField::time_end() const {
-    return is_steady() ? std::numeric_limits<double>::infinity() : values_.t()(values_.t().size() - 1);
-}
-
 void CurvilinearCurrentField::throw_outside(double x, double y, double t, bool in_space) const {
     const Eigen::VectorXd& ts = values_.t();
     if (in_space)

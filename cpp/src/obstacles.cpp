@@ -64,8 +64,7 @@ std::string Obstacles::reason(const Eigen::Vector3d& p) const {
     }
 }
 
-bool Obstacles::segment_blocked(const Eigen::Vector3d& a, const Eigen::Vector3d& b) const {
-    if (blocked(a) || blocked(b)) return true;
+bool Obstacles::crossed(const Eigen::Vector3d& a, const Eigen::Vector3d& b) const {
     const double dz = b.z() - a.z();
     for (std::size_t k = 0; k < zones_.size(); ++k) {
         const NoGoZone& z = zones_[k];
@@ -109,7 +108,8 @@ Velocity2 ObstructedField::sample(double x, double y, double z, double t) const 
 }
 
 bool ObstructedField::segment_clear(const Eigen::Vector3d& a, const Eigen::Vector3d& b) const {
-    return !obstacles_->segment_blocked(a, b) && field_->segment_clear(a, b);
+    // The ends are the caller's to sample (segment_clear's contract): only what lies between.
+    return !obstacles_->crossed(a, b) && field_->segment_clear(a, b);
 }
 
 }  // namespace auvplan

@@ -18,7 +18,6 @@ Needs the ``data`` extra for bathymetry files (xarray, netCDF4, pyproj).
 
 from __future__ import annotations
 
-import json
 import math
 from pathlib import Path
 from typing import Any, List, Optional, Sequence, Union
@@ -26,6 +25,7 @@ from typing import Any, List, Optional, Sequence, Union
 import numpy as np
 
 from . import _core
+from ._geojson import feature_collection
 from .frame import LocalFrame
 
 DEPTH_VARIABLES = ("depth", "h", "deptho", "bathymetry", "bathy", "topo", "z")
@@ -62,18 +62,9 @@ def _ring(coords: Any, frame: Optional[LocalFrame], where: str) -> np.ndarray:
 
 def zones_from_geojson(data: Union[str, Path, dict], frame: Optional[LocalFrame] = None) -> List["_core.NoGoZone"]:
     """The no-go zones of a GeoJSON FeatureCollection (see the module's description)."""
-    if isinstance(data, (str, Path)):
-        path = Path(data)
-        if not path.is_file():
-            raise ValueError(f"obstacles = {str(data)!r}: no such file")
-        try:
-            data = json.loads(path.read_text(encoding="utf-8"))
-        except (UnicodeDecodeError, json.JSONDecodeError) as e:
-            raise ValueError(f"obstacles = {str(path)!r}: not a GeoJSON file ({e})") from None
-    if not isinstance(data, dict) or data.get("type") != "FeatureCollection":
-        raise ValueError("obstacles: must be a GeoJSON FeatureCollection")
+    data = feature_collection(data, "obstacles")
     zones = []
-    for k, feature in enumerate(data.get("features") or []):
+    for k, feature in enumerate(data["features"]):
         where = f"obstacles.features[{k}]"
         geometry = (feature or {}).get("geometry") or {}
         props = (feature or {}).get("properties") or {}

@@ -15,7 +15,6 @@ its ``k_nearest`` nearest and the pieces joined by their closest pairs until the
 from __future__ import annotations
 
 import dataclasses
-import json
 import math
 from pathlib import Path
 from typing import Any, Dict, List, Optional, Sequence, Tuple, Union
@@ -23,6 +22,7 @@ from typing import Any, Dict, List, Optional, Sequence, Tuple, Union
 import numpy as np
 
 from . import _core
+from ._geojson import feature_collection
 from .frame import LocalFrame
 
 
@@ -157,20 +157,8 @@ def from_csv(path: Union[str, Path], *, origin: Optional[Tuple[float, float]] = 
 def from_geojson(path_or_data: Union[str, Path, Dict[str, Any]], *, origin: Optional[Tuple[float, float]] = None,
                  k_nearest: int = 4) -> Waypoints:
     """Waypoints (and edges, when it has LineStrings) from a GeoJSON FeatureCollection."""
-    source = "waypoints"
-    if isinstance(path_or_data, (str, Path)):
-        p = Path(path_or_data)
-        source = f"waypoints = {str(path_or_data)!r}"
-        if not p.is_file():
-            raise ValueError(f"{source}: no such file")
-        try:
-            data = json.loads(p.read_text(encoding="utf-8"))
-        except (UnicodeDecodeError, json.JSONDecodeError) as e:
-            raise ValueError(f"{source}: not JSON ({e})") from None
-    else:
-        data = path_or_data
-    if not isinstance(data, dict) or data.get("type") != "FeatureCollection" or not isinstance(data.get("features"), list):
-        raise ValueError(f"{source}: must be a GeoJSON FeatureCollection")
+    source = f"waypoints = {str(path_or_data)!r}" if isinstance(path_or_data, (str, Path)) else "waypoints"
+    data = feature_collection(path_or_data, "waypoints")
     points, lines = [], []
     for k, feature in enumerate(data["features"]):
         geometry = feature.get("geometry") if isinstance(feature, dict) else None

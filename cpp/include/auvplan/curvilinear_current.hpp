@@ -35,11 +35,11 @@ public:
     using CurrentField::velocity;
     Velocity2 velocity(double x, double y, double z, double t) const override;
     Velocity2 sample(double x, double y, double z, double t) const override;
-    bool is_steady() const override { return values_.t().size() <= 1; }
+    bool is_steady() const override { return values_.is_steady(); }
     bool has_gaps() const override { return values_.has_nan() || policy_ == OutOfDomain::Error; }
     OutOfDomain policy() const override { return policy_; }
-    double time_begin() const override;
-    double time_end() const override;
+    double time_begin() const override { return values_.time_begin(); }
+    double time_end() const override { return values_.time_end(); }
 
     /// The grid position (i + a, j + b) of (x, y): false when no cell holds the point (then the
     /// position is that of the nearest point of the grid).

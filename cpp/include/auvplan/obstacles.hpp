@@ -44,7 +44,12 @@ public:
     /// True when some point of the straight segment a -> b (depth linear along it) is forbidden:
     /// exact against the zones (segment-polygon tests within each zone's depth range), the seabed
     /// checked at a quarter of its grid spacing.
-    bool segment_blocked(const Eigen::Vector3d& a, const Eigen::Vector3d& b) const;
+    bool segment_blocked(const Eigen::Vector3d& a, const Eigen::Vector3d& b) const {
+        return blocked(a) || blocked(b) || crossed(a, b);
+    }
+    /// segment_blocked for a segment whose ends are known to be free (the planners' case: they
+    /// read every sample on its own), so the ends are not tested again.
+    bool crossed(const Eigen::Vector3d& a, const Eigen::Vector3d& b) const;
 
     const std::vector<NoGoZone>& zones() const { return zones_; }
     const std::shared_ptr<const Bathymetry>& seabed() const { return seabed_; }

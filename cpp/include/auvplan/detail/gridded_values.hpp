@@ -41,6 +41,10 @@ public:
 
     const Eigen::VectorXd& z() const { return z_; }
     const Eigen::VectorXd& t() const { return t_; }
+    bool is_steady() const { return t_.size() <= 1; }
+    /// The first and last time with data (s): ±inf for a steady field, which has every time.
+    double time_begin() const { return is_steady() ? -std::numeric_limits<double>::infinity() : t_(0); }
+    double time_end() const { return is_steady() ? std::numeric_limits<double>::infinity() : t_(t_.size() - 1); }
     bool has_nan() const { return has_nan_; }
 
 private:
