@@ -203,6 +203,12 @@ Velocity2 GridCurrentField::lookup(double x, double y, double z, double t, bool 
 
 Velocity2 GridCurrentField::velocity(double x, double y, double z, double t) const { return lookup(x, y, z, t, true); }
 
+bool GridCurrentField::region_clear(const Eigen::Vector2d& lo, const Eigen::Vector2d& hi, double, double) const {
+    if (values_.has_nan()) return false;  // land somewhere: not worth locating it here
+    if (policy_ != OutOfDomain::Error) return true;
+    return lo.x() >= x_(0) && hi.x() <= x_(x_.size() - 1) && lo.y() >= y_(0) && hi.y() <= y_(y_.size() - 1);
+}
+
 Velocity2 GridCurrentField::sample(double x, double y, double z, double t) const { return lookup(x, y, z, t, false); }
 
 }  // namespace auvplan

@@ -10,6 +10,7 @@
 #include "auvplan/detail/check.hpp"
 #include "auvplan/detail/random.hpp"
 #include "auvplan/error.hpp"
+#include "auvplan/obstacles.hpp"
 #include "auvplan/units.hpp"
 
 namespace auvplan {
@@ -37,58 +38,165 @@ bool better(const LocalPath& a, const LocalPath& b) {
     return rank(a) == 0 ? a.travel_time < b.travel_time : a.cost < b.cost;
 }
 
-/// Fields with land or obstacles: the lattice's cells along the window's longer side, and how
-/// far (relative) the spline may trail the lattice path before more control points are tried.
-constexpr int kObstacleGridCells = 128;
-constexpr double kObstacleSlack = 0.003;
-
-/// The lattice spacing the reference planner will use for this leg (its window over its cells).
-double obstacle_spacing(const Eigen::Vector3d& start, const Eigen::Vector3d& goal, const ReferencePlannerOptions& r) {
-    const Eigen::Vector2d d = (goal - start).head<2>().cwiseAbs();
-    const double L = d.norm(), m = r.window_margin * L;
-    return std::max({d.x() + 2 * m, d.y() + 2 * m, L}) / r.grid_cells;
-}
-
-/// A steady field with gaps as the lattice reference sees it: its current sampled on a regular
-/// grid over the lattice's window (half the lattice spacing; NaN nodes are land, by the grid's
-/// land rule), its obstacles' exact segment tests kept. Cheap to read where the field is dear
-/// (analytic vortices under polygons); the fitted seed is then evaluated in the field itself.
+/// A steady field with gaps as the lattice sees it: its current (NaN where it has none) sampled
+/// on a regular grid, its obstacles' exact segment tests kept.
 class LatticeCopy final : public CurrentField {
 public:
-    LatticeCopy(const CurrentField& field, const Eigen::Vector3d& start, const Eigen::Vector3d& goal,
-                const ReferencePlannerOptions& r)
-        : field_(field), grid_(sample(field, start, goal, r)) {}
+    LatticeCopy(const CurrentField& field, std::shared_ptr<const GridCurrentField> grid)
+        : field_(field), grid_(std::move(grid)) {}
     using CurrentField::velocity;
-    Velocity2 velocity(double x, double y, double z, double t) const override { return grid_.sample(x, y, z, t); }
+    Velocity2 velocity(double x, double y, double z, double t) const override { return grid_->sample(x, y, z, t); }
     bool segment_clear(const Eigen::Vector3d& a, const Eigen::Vector3d& b) const override {
         return field_.segment_clear(a, b);
     }
     bool has_gaps() const override { return true; }
 
 private:
-    static GridCurrentField sample(const CurrentField& f, const Eigen::Vector3d& start, const Eigen::Vector3d& goal,
-                                   const ReferencePlannerOptions& r) {
-        const Eigen::Vector2d s = start.head<2>(), g = goal.head<2>();
-        const double L = (g - s).norm(), m = r.window_margin * L + 4.0 * obstacle_spacing(start, goal, r);
-        const double h = 0.5 * obstacle_spacing(start, goal, r), depth = 0.5 * (start.z() + goal.z());
-        const double x0 = std::min(s.x(), g.x()) - m, y0 = std::min(s.y(), g.y()) - m;
-        const int nx = static_cast<int>(std::ceil((std::max(s.x(), g.x()) + m - x0) / h)) + 1;
-        const int ny = static_cast<int>(std::ceil((std::max(s.y(), g.y()) + m - y0) / h)) + 1;
-        Eigen::VectorXd xs(nx), ys(ny);
-        for (int i = 0; i < nx; ++i) xs(i) = x0 + h * i;
-        for (int j = 0; j < ny; ++j) ys(j) = y0 + h * j;
-        Eigen::MatrixXd u(ny, nx), v(ny, nx);
-        for (int j = 0; j < ny; ++j)
-            for (int i = 0; i < nx; ++i) {
-                const Velocity2 c = f.sample(xs(i), ys(j), depth, r.start_time);
-                u(j, i) = c.x();
-                v(j, i) = c.y();
-            }
-        return GridCurrentField(xs, ys, u, v, OutOfDomain::Error);
-    }
     const CurrentField& field_;
-    GridCurrentField grid_;
+    std::shared_ptr<const GridCurrentField> grid_;
 };
+
+/// The global stage (land, obstacles, or a first search that trails its coarse lattice): the
+/// lattice's cells along the window's longer side; how far (relative) the spline may trail the
+/// lattice path before more control points are tried; and how far the first search may trail
+/// its coarse lattice path in open water before the global stage is run (the coarse path's
+/// heading error costs it a few per cent, so a spline behind it is in the wrong place).
+constexpr int kGlobalGridCells = 128;
+constexpr double kGlobalSlack = 0.003;
+constexpr double kTrappedSlack = 0.002;
+
+/// The lattice spacing the reference planner will use for this leg (its window over its cells).
+double lattice_spacing(const Eigen::Vector3d& start, const Eigen::Vector3d& goal, const ReferencePlannerOptions& r) {
+    const Eigen::Vector2d d = (goal - start).head<2>().cwiseAbs();
+    const double L = d.norm(), m = r.window_margin * L;
+    return std::max({d.x() + 2 * m, d.y() + 2 * m, L}) / r.grid_cells;
+}
+
+/// The current of `f` sampled on a regular grid of spacing h over [lo, hi] at depth z (clamped
+/// beyond it: only the final, exact timing of a path decides).
+std::shared_ptr<const GridCurrentField> sampled_copy(const CurrentField& f, const Eigen::Vector2d& lo,
+                                                     const Eigen::Vector2d& hi, double h, double z, double t,
+                                                     OutOfDomain policy) {
+    const int nx = static_cast<int>(std::ceil((hi.x() - lo.x()) / h)) + 1;
+    const int ny = static_cast<int>(std::ceil((hi.y() - lo.y()) / h)) + 1;
+    Eigen::VectorXd xs(nx), ys(ny);
+    for (int i = 0; i < nx; ++i) xs(i) = lo.x() + h * i;
+    for (int j = 0; j < ny; ++j) ys(j) = lo.y() + h * j;
+    Eigen::MatrixXd u(ny, nx), v(ny, nx);
+    for (int j = 0; j < ny; ++j)
+        for (int i = 0; i < nx; ++i) {
+            const Velocity2 c = f.sample(xs(i), ys(j), z, t);
+            u(j, i) = c.x();
+            v(j, i) = c.y();
+        }
+    return std::make_shared<GridCurrentField>(xs, ys, u, v, policy);
+}
+
+/// The box holding both the optimiser's window and the global lattice's, with a margin.
+void search_window(const Eigen::Vector3d& start, const Eigen::Vector3d& goal, const LocalPathProblemOptions& p,
+                   const ReferencePlannerOptions& r, Eigen::Vector2d& lo, Eigen::Vector2d& hi) {
+    const Eigen::Vector2d s = start.head<2>(), g = goal.head<2>();
+    const double L = (g - s).norm(), pad = 4.0 * lattice_spacing(start, goal, r);
+    const Eigen::Vector2d e = (g - s) / L, n(-e.y(), e.x());
+    lo = s.cwiseMin(g) - Eigen::Vector2d::Constant(r.window_margin * L + pad);
+    hi = s.cwiseMax(g) + Eigen::Vector2d::Constant(r.window_margin * L + pad);
+    for (double a : {-p.along_margin, 1.0 + p.along_margin})
+        for (double c : {-p.cross_margin, p.cross_margin}) {
+            const Eigen::Vector2d corner = s + a * L * e + c * L * n;
+            lo = lo.cwiseMin(corner - Eigen::Vector2d::Constant(pad));
+            hi = hi.cwiseMax(corner + Eigen::Vector2d::Constant(pad));
+        }
+}
+
+/// True for fields whose lookup is cheap already (a copy would only add an approximation).
+bool cheap_to_read(const CurrentField* f) {
+    return dynamic_cast<const GridCurrentField*>(f) || dynamic_cast<const UniformCurrentField*>(f);
+}
+
+/// What the searches read. A steady current that is dear to read (analytic vortices: most of a
+/// search's time), with or without obstacles over it, becomes a copy of the current sampled at
+/// half the global lattice's spacing (the obstacles kept, exact): the lattice and the optimiser
+/// read that model, and every finalist is then timed in the field itself, which decides. Other
+/// steady fields with gaps give the lattice a sampled copy of themselves (land as NaN nodes,
+/// obstacle segments exact); everything else is read as it is. Without gaps, only the global
+/// stage reads a model: the first search reads the field as it always did.
+struct SearchFields {
+    std::shared_ptr<const CurrentField> model;    ///< null: the field itself
+    std::shared_ptr<const CurrentField> lattice;  ///< null: the model
+
+    SearchFields(const CurrentField& field, const Eigen::Vector3d& start, const Eigen::Vector3d& goal,
+                 const LocalPathProblemOptions& p, ReferencePlannerOptions r, bool global_stage) {
+        if (!field.is_steady() || (goal - start).head<2>().norm() == 0.0) return;
+        if (!field.has_gaps() && (!global_stage || cheap_to_read(&field))) return;
+        r.grid_cells = std::max(r.grid_cells, kGlobalGridCells);
+        Eigen::Vector2d lo, hi;
+        search_window(start, goal, p, r, lo, hi);
+        const double h = 0.5 * lattice_spacing(start, goal, r), z = 0.5 * (start.z() + goal.z());
+        auto copy = [&](const CurrentField& f, OutOfDomain policy) {
+            return sampled_copy(f, lo, hi, h, z, p.cost.start_time, policy);
+        };
+        const auto* obstructed = dynamic_cast<const ObstructedField*>(&field);
+        const CurrentField* current = obstructed ? obstructed->field().get() : nullptr;
+        if (!field.has_gaps()) {
+            model = copy(field, OutOfDomain::Clamp);
+        } else if (current && current->is_steady() && !current->has_gaps() && !cheap_to_read(current)) {
+            model = std::make_shared<ObstructedField>(copy(*current, OutOfDomain::Clamp), obstructed->obstacles());
+        } else {
+            lattice = std::make_shared<LatticeCopy>(field, copy(field, OutOfDomain::Error));
+        }
+    }
+};
+
+/// The path with each vertex slid across the track away from the obstacles: to `clearance` from
+/// the nearer side where the passage is wide enough, to its middle where it is narrower (as
+/// seen along the vertex's normal, tested at points every clearance / 8). Segments that the
+/// slide would make cross something keep their original ends. A seed that the smoother spline
+/// can follow through a narrow passage and round a corner without cutting into the obstacle.
+Eigen::MatrixX3d pushed_off(const Eigen::MatrixX3d& path, const CurrentField& field, double clearance, double t) {
+    const Eigen::Index n = path.rows();
+    Eigen::MatrixX3d out = path;
+    if (n < 3 || !(clearance > 0.0)) return out;
+    auto free_at = [&](const Eigen::Vector3d& p) { return field.sample(p.x(), p.y(), p.z(), t).allFinite(); };
+    const double step = clearance / 8.0;
+    // Free distance from p along direction d, up to `reach` (the last free step, then bisected).
+    auto free_run = [&](const Eigen::Vector3d& p, const Eigen::Vector3d& d, double reach) {
+        double s = 0.0;
+        while (s < reach && free_at(p + (s + step) * d)) s += step;
+        if (s >= reach) return reach;
+        double lo = s, hi = s + step;
+        for (int it = 0; it < 6; ++it) {
+            const double mid = 0.5 * (lo + hi);
+            (free_at(p + mid * d) ? lo : hi) = mid;
+        }
+        return lo;
+    };
+    for (Eigen::Index k = 1; k + 1 < n; ++k) {
+        const Eigen::Vector3d v = path.row(k).transpose();
+        const Eigen::Vector2d chord = (path.row(k + 1) - path.row(k - 1)).head<2>().transpose();
+        if (chord.norm() == 0.0) continue;
+        const Eigen::Vector3d normal(-chord.y() / chord.norm(), chord.x() / chord.norm(), 0.0);
+        const double up = free_run(v, normal, 2.0 * clearance), down = free_run(v, -normal, 2.0 * clearance);
+        double shift = 0.0;
+        if (up + down < 2.0 * clearance) shift = 0.5 * (up - down);  // a narrow passage: its middle
+        else if (down < clearance) shift = clearance - down;
+        else if (up < clearance) shift = -(clearance - up);
+        out.row(k) = (v + shift * normal).transpose();
+    }
+    // Where a slid segment crosses something, both its ends go back (the original path is clear).
+    for (int pass = 0; pass < 4; ++pass) {
+        bool reverted = false;
+        for (Eigen::Index k = 0; k + 1 < n; ++k) {
+            const Eigen::Vector3d a = out.row(k).transpose(), b = out.row(k + 1).transpose();
+            if (free_at(a) && free_at(b) && field.segment_clear(a, b)) continue;
+            if (out.row(k) == path.row(k) && out.row(k + 1) == path.row(k + 1)) continue;
+            out.row(k) = path.row(k);
+            out.row(k + 1) = path.row(k + 1);
+            reverted = true;
+        }
+        if (!reverted) break;
+    }
+    return out;
+}
 
 std::string describe_violations(const Violations& v) {
     std::string s;
@@ -168,74 +276,37 @@ void LocalPathOptions::validate() const {
 
 LocalPathPlanner::LocalPathPlanner(LocalPathOptions options) : options_(std::move(options)) { options_.validate(); }
 
-LocalPath LocalPathPlanner::plan(const Eigen::Vector3d& start, const Eigen::Vector3d& goal, const CurrentField& field,
-                                 const Vehicle& vehicle) const {
-    const auto clock_start = std::chrono::steady_clock::now();
-    const LocalPathOptions& o = options_;
-    const double t0 = o.problem.cost.start_time;
-    if (field.policy() == OutOfDomain::Error && (t0 < field.time_begin() || t0 > field.time_end()))
-        throw DomainError("the leg starts at t = " + detail::to_text(t0) + " s, outside the current data's times [" +
-                          detail::to_text(field.time_begin()) + ", " + detail::to_text(field.time_end()) +
-                          "] s (out_of_domain = 'clamp' holds the nearest snapshot instead)");
-    LocalPath first = search(o, start, goal, field, vehicle);
-    // Open water (the straight leg is clear and the search found a feasible path): done, as fast
-    // as ever.
-    if (!field.has_gaps() || !o.reference_seed || (std::isfinite(first.straight_time) && first.feasible)) {
-        first.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - clock_start).count();
-        return first;
-    }
-    // Land or obstacles in the way: the way around comes from the lattice, searched finely enough
-    // for the passages and kept clear of the obstacles by about a cell, so that the smoother
-    // B-spline fitted to it does not cut a corner into them. A spline of 8 control points may
-    // still be too stiff for a winding passage: more are tried while the result trails the
-    // lattice path. The first search's answer stays in the running.
-    LocalPathOptions g = o;
-    g.reference.grid_cells = std::max(o.reference.grid_cells, kObstacleGridCells);
-    g.reference.stencil_radius = std::max(o.reference.stencil_radius, 3);
-    g.reference.relax_sweeps = std::max(o.reference.relax_sweeps, 10);
-    g.reference.clearance = std::max(o.reference.clearance, 0.75 * obstacle_spacing(start, goal, g.reference));
-    // The lattice reads the current many times over: on a steady field it reads a copy sampled
-    // on a grid of half its spacing instead (the obstacles themselves stay exact).
-    std::unique_ptr<LatticeCopy> copy;
-    if (field.is_steady()) copy = std::make_unique<LatticeCopy>(field, start, goal, g.reference);
-    LocalPath best = search(g, start, goal, field, vehicle, copy.get());
-    long evaluations = first.evaluations + best.evaluations;
-    if (better(first, best)) best = std::move(first);
-    for (int factor : {2, 3}) {
-        const bool trails = !best.feasible || !(best.travel_time <= best.reference_time * (1.0 + kObstacleSlack));
-        if (!trails || !std::isfinite(best.reference_time)) break;
-        LocalPathOptions more = g;
-        more.problem.control_points = o.problem.control_points * factor;
-        if (std::isfinite(best.travel_time)) more.initial_path = best.points;
-        LocalPath next = search(more, start, goal, field, vehicle, copy.get());
-        evaluations += next.evaluations;
-        if (better(next, best)) best = std::move(next);
-    }
-    best.evaluations = evaluations;
-    best.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - clock_start).count();
-    return best;
-}
+namespace {
+/// Where one search reads the current (see SearchFields) and the global stage's paths, if any.
+struct SearchInput {
+    const CurrentField* model = nullptr;    ///< what the optimiser reads (null: the field)
+    const CurrentField* lattice = nullptr;  ///< what the coarse lattice seed reads (null: the model)
+    const std::vector<ReferencePath>* global = nullptr;  ///< seeds instead of the coarse lattice
+};
 
-LocalPath LocalPathPlanner::search(const LocalPathOptions& o, const Eigen::Vector3d& start, const Eigen::Vector3d& goal,
-                                   const CurrentField& field, const Vehicle& vehicle, const CurrentField* lattice_field) {
-    const CurrentField& lattice = lattice_field ? *lattice_field : field;
-    const LocalPathProblem problem(start, goal, field, vehicle, o.problem);
+/// One search with these options: seeds (the straight leg, the previous path, the coarse lattice
+/// path or the global stage's), the solver, the polish; every finalist timed in the field.
+LocalPath search(const LocalPathOptions& o, const Eigen::Vector3d& start, const Eigen::Vector3d& goal,
+                 const CurrentField& field, const Vehicle& vehicle, const SearchInput& in) {
+    const CurrentField& model = in.model ? *in.model : field;
+    const CurrentField& lattice = in.lattice ? *in.lattice : model;
+    const LocalPathProblem problem(start, goal, model, vehicle, o.problem);
     const int d = problem.dimension();
     LocalPath out;
     out.seed = o.settings.foa.seed;
     out.solver = o.solver;
     out.reference_time = std::nan("");
 
-    auto evaluate = [&](const Eigen::VectorXd& x) {
+    auto evaluate_in = [&](const Eigen::VectorXd& x, const CurrentField& f) {
         ++out.evaluations;
-        return evaluate_path(problem.path(x, o.output_samples), field, vehicle, o.problem.cost);
+        return evaluate_path(problem.path(x, o.output_samples), f, vehicle, o.problem.cost);
     };
+    auto evaluate = [&](const Eigen::VectorXd& x) { return evaluate_in(x, model); };
 
-    // Seeds: the straight leg, the previous path and the reference path.
+    // Seeds: the straight leg, the previous path and the reference path(s).
     std::vector<Candidate> finalists;
     const Eigen::VectorXd straight = problem.straight();
     finalists.push_back({straight, evaluate(straight)});
-    out.straight_time = finalists.back().evaluation.travel_time;
     if (o.initial_path.rows() >= 2) {
         const Eigen::VectorXd warm = problem.fit(o.initial_path);
         finalists.push_back({warm, evaluate(warm)});
@@ -245,18 +316,25 @@ LocalPath LocalPathPlanner::search(const LocalPathOptions& o, const Eigen::Vecto
                            [](const Candidate& c) { return std::isfinite(c.evaluation.travel_time); });
     };
     std::string reference_message;
-    if (o.reference_seed) {
+    if (in.global) {
+        for (const ReferencePath& ref : *in.global) {
+            if (!ref.reachable) continue;
+            if (!(ref.travel_time >= out.reference_time)) out.reference_time = ref.travel_time;
+            const Eigen::VectorXd fitted = problem.fit(ref.points);
+            finalists.push_back({fitted, evaluate(fitted)});
+        }
+    } else if (o.reference_seed) {
         // Where the current beats the vehicle, a coarse lattice may miss the narrow cone of
         // headings that gets through, or its path may not survive the fit: refine the lattice
-        // (up to twice) while no seed is reachable. Elsewhere the coarse one is enough.
+        // (up to twice) while no seed is reachable. Elsewhere the coarse one is enough. Where
+        // land or obstacles may be in the way the global stage follows instead.
         ReferencePlannerOptions ro = o.reference;
         ro.start_time = o.problem.cost.start_time;
         const bool had_reachable = reachable_seed();
-        // Refined lattices are dear where every move is checked against obstacles: one level there.
-        const int levels = field.has_gaps() ? 2 : 3;
+        const int levels = field.has_gaps() ? 1 : 3;
         for (int level = 0; level < levels; ++level) {
             ReferencePath ref = plan_reference_path(start, goal, lattice, vehicle.speed, ro);
-            if (lattice_field && ref.reachable) {  // its time in the exact field, not the lattice's copy
+            if (&lattice != &field && ref.reachable) {  // its time in the field, not the copy's
                 PathCostOptions exact;
                 exact.start_time = ro.start_time;
                 ref.travel_time = evaluate_path(ref.points, field, Vehicle::unconstrained(vehicle.speed), exact).travel_time;
@@ -328,6 +406,14 @@ LocalPath LocalPathPlanner::search(const LocalPathOptions& o, const Eigen::Vecto
         finalists.push_back({polished.x, evaluate(polished.x)});
     }
 
+    // The field decides: on a model, every finalist (the straight leg first) is timed again.
+    if (&model != &field)
+        for (Candidate& c : finalists) c.evaluation = evaluate_in(c.x, field);
+    for (const Candidate& c : finalists)
+        if (c.x == straight) {
+            out.straight_time = c.evaluation.travel_time;
+            break;
+        }
     const auto best = std::min_element(finalists.begin(), finalists.end(), [](const Candidate& a, const Candidate& b) {
         return better(a.evaluation, b.evaluation);
     });
@@ -366,6 +452,98 @@ LocalPath LocalPathPlanner::search(const LocalPathOptions& o, const Eigen::Vecto
                           : reference_message;
     }
     return out;
+}
+}  // namespace
+
+LocalPath LocalPathPlanner::plan(const Eigen::Vector3d& start, const Eigen::Vector3d& goal, const CurrentField& field,
+                                 const Vehicle& vehicle) const {
+    const auto clock_start = std::chrono::steady_clock::now();
+    const LocalPathOptions& o = options_;
+    const double t0 = o.problem.cost.start_time;
+    if (field.policy() == OutOfDomain::Error && (t0 < field.time_begin() || t0 > field.time_end()))
+        throw DomainError("the leg starts at t = " + detail::to_text(t0) + " s, outside the current data's times [" +
+                          detail::to_text(field.time_begin()) + ", " + detail::to_text(field.time_end()) +
+                          "] s (out_of_domain = 'clamp' holds the nearest snapshot instead)");
+    auto finish = [&](LocalPath p) {
+        p.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - clock_start).count();
+        return p;
+    };
+    const SearchFields fields(field, start, goal, o.problem, o.reference, false);
+    SearchInput in{fields.model.get(), fields.lattice.get(), nullptr};
+    // Where the straight leg itself crosses land or an obstacle the first search (the straight
+    // leg and the coarse lattice) cannot be the answer: the global stage starts at once, with
+    // the straight leg still in its population.
+    bool straight_blocked = false;
+    if (field.has_gaps() && o.reference_seed) {
+        const LocalPathProblem problem(start, goal, field, vehicle, o.problem);
+        straight_blocked = !std::isfinite(
+            evaluate_path(problem.path(problem.straight(), o.output_samples), field, vehicle, o.problem.cost).travel_time);
+    }
+    LocalPath first;
+    if (!straight_blocked) {
+        first = search(o, start, goal, field, vehicle, in);
+        // Done when the straight leg can be flown and the search found a feasible path no slower
+        // than its coarse lattice path: open water, as fast as ever. Otherwise obstacles or a
+        // current barrier may be in the way, and the global stage looks for the right way around.
+        if (!o.reference_seed || (first.feasible && std::isfinite(first.straight_time) &&
+                                  !(first.travel_time > first.reference_time * (1.0 + kTrappedSlack))))
+            return finish(std::move(first));
+    }
+
+    // The global stage: a lattice fine enough for the passages finds the way around, hugging
+    // the obstacles (the fastest way, through the narrowest passages); the same path slid away
+    // from them by three clearances (pushed_off) gives seeds whose smoother B-spline does not cut
+    // a corner into them. All seed the optimiser; a spline of 8 control points may still be too
+    // stiff for a winding passage, so 16 and then 32 are tried while the result trails the
+    // lattice. The first search's answer stays in the running.
+    LocalPathOptions g = o;
+    ReferencePlannerOptions& r = g.reference;
+    r.grid_cells = std::max(r.grid_cells, kGlobalGridCells);
+    r.stencil_radius = std::max(r.stencil_radius, 3);
+    r.relax_sweeps = std::max(r.relax_sweeps, 10);
+    r.start_time = t0;
+    std::unique_ptr<SearchFields> open_water;  // the model of a field without gaps, for this stage only
+    if (!field.has_gaps()) open_water = std::make_unique<SearchFields>(field, start, goal, o.problem, o.reference, true);
+    const SearchFields& global_fields = open_water ? *open_water : fields;
+    in = {global_fields.model.get(), global_fields.lattice.get(), nullptr};
+    const CurrentField& lattice = in.lattice ? *in.lattice : in.model ? *in.model : field;
+    auto timed = [&](ReferencePath ref) {  // its time in the field, not in a copy
+        if (&lattice != &field && ref.reachable) {
+            PathCostOptions exact;
+            exact.start_time = t0;
+            ref.travel_time = evaluate_path(ref.points, field, Vehicle::unconstrained(vehicle.speed), exact).travel_time;
+            ref.reachable = std::isfinite(ref.travel_time);
+        }
+        return ref;
+    };
+    std::vector<ReferencePath> global;
+    r.clearance = o.reference.clearance;
+    global.push_back(timed(plan_reference_path(start, goal, lattice, vehicle.speed, r)));
+    if (field.has_gaps() && global.front().reachable) {
+        for (double c : {0.75, 0.3, 0.1}) {
+            ReferencePath pushed = global.front();
+            pushed.points = pushed_off(pushed.points, lattice, c * lattice_spacing(start, goal, r), t0);
+            global.push_back(timed(std::move(pushed)));
+        }
+    }
+    in.global = &global;
+    LocalPath best = search(g, start, goal, field, vehicle, in);
+    const double global_time = best.reference_time;
+    long evaluations = first.evaluations + best.evaluations;
+    if (!straight_blocked && better(first, best)) best = std::move(first);
+    best.reference_time = global_time;
+    for (int factor : {2, 4}) {
+        const bool trails = !best.feasible || !(best.travel_time <= best.reference_time * (1.0 + kGlobalSlack));
+        if (!trails || !std::isfinite(best.reference_time)) break;
+        LocalPathOptions more = g;
+        more.problem.control_points = o.problem.control_points * factor;
+        if (std::isfinite(best.travel_time)) more.initial_path = best.points;
+        LocalPath next = search(more, start, goal, field, vehicle, in);
+        evaluations += next.evaluations;
+        if (better(next, best)) best = std::move(next);
+    }
+    best.evaluations = evaluations;
+    return finish(std::move(best));
 }
 
 LocalPath plan_local_path(const Eigen::Vector3d& start, const Eigen::Vector3d& goal, const CurrentField& field,

@@ -64,6 +64,16 @@ std::string Obstacles::reason(const Eigen::Vector3d& p) const {
     }
 }
 
+bool Obstacles::region_clear(const Eigen::Vector2d& lo, const Eigen::Vector2d& hi, double z_lo, double z_hi) const {
+    if (seabed_ || !(z_lo <= z_hi) || z_hi > max_depth_) return false;
+    for (std::size_t k = 0; k < zones_.size(); ++k) {
+        const NoGoZone& z = zones_[k];
+        if (z_hi < z.min_depth || z_lo > z.max_depth) continue;  // the zone holds at other depths
+        if (!index_[k].box_clear(lo.x(), lo.y(), hi.x(), hi.y())) return false;
+    }
+    return true;
+}
+
 bool Obstacles::crossed(const Eigen::Vector3d& a, const Eigen::Vector3d& b) const {
     const double dz = b.z() - a.z();
     for (std::size_t k = 0; k < zones_.size(); ++k) {

@@ -191,10 +191,42 @@ Eigen::VectorXd LocalPathProblem::fit(const Eigen::Ref<const Eigen::MatrixX3d>& 
     const int m = std::max(8 * (n + 2), 16);
     const Eigen::MatrixX3d target = resample_polyline(poly, m);
     const BSpline shape(Eigen::MatrixX3d::Zero(n + 2, 3), options_.degree);
-    const Eigen::MatrixXd b = shape.basis_matrix(Eigen::VectorXd::LinSpaced(m, 0.0, 1.0));
-    const Eigen::MatrixXd interior = b.middleCols(1, n);
-    const Eigen::MatrixXd rhs = target - b.col(0) * start_.transpose() - b.col(n + 1) * goal_.transpose();
-    const Eigen::MatrixXd cp = interior.colPivHouseholderQr().solve(rhs);
+    // Least squares at parameters u; the first guess (u even, like the target in arc length)
+    // is then corrected: each target point takes the parameter of the curve's nearest point
+    // (searched forward, so the order is kept), and the fit is solved again. Without the
+    // correction a tight turn of the polyline comes out cut short.
+    Eigen::VectorXd u = Eigen::VectorXd::LinSpaced(m, 0.0, 1.0);
+    Eigen::MatrixXd cp;
+    constexpr int kCorrections = 3;
+    for (int pass = 0;; ++pass) {
+        const Eigen::MatrixXd b = shape.basis_matrix(u);
+        const Eigen::MatrixXd rhs = target - b.col(0) * start_.transpose() - b.col(n + 1) * goal_.transpose();
+        cp = b.middleCols(1, n).colPivHouseholderQr().solve(rhs);
+        if (pass == kCorrections) break;
+        Eigen::MatrixX3d all(n + 2, 3);
+        all.row(0) = start_.transpose();
+        all.middleRows(1, n) = cp;
+        all.row(n + 1) = goal_.transpose();
+        const BSpline curve(all, options_.degree);
+        const int dense = 8 * m, window = 32;
+        const Eigen::VectorXd du = Eigen::VectorXd::LinSpaced(dense, 0.0, 1.0);
+        Eigen::MatrixX3d pts(dense, 3);
+        for (int k = 0; k < dense; ++k) pts.row(k) = curve.evaluate(du(k)).transpose();
+        int at = 0;
+        for (int j = 1; j + 1 < m; ++j) {
+            int best = at;
+            double d2 = (pts.row(at) - target.row(j)).squaredNorm();
+            for (int k = at + 1; k < std::min(dense, at + window); ++k) {
+                const double e = (pts.row(k) - target.row(j)).squaredNorm();
+                if (e < d2) {
+                    d2 = e;
+                    best = k;
+                }
+            }
+            at = best;
+            u(j) = du(at);
+        }
+    }
     Eigen::VectorXd x(n * c);
     for (int i = 0; i < n; ++i) {
         const Eigen::Vector2d rel = cp.row(i).head<2>().transpose() - start_.head<2>();

@@ -151,6 +151,23 @@ bool PolygonIndex::contains(double x, double y) const {
     return inside;
 }
 
+bool PolygonIndex::box_clear(double x0, double y0, double x1, double y1) const {
+    if (edges_.empty()) return true;
+    if (!(x0 <= x1 && y0 <= y1)) return false;                                  // also NaN
+    if (x1 < x0_ || x0 > x_max() || y1 < y0_ || y0 > y_max()) return true;  // beside the rings
+    const int i0 = std::clamp(static_cast<int>(std::floor((x0 - x0_) / h_)), 0, nx_ - 1);
+    const int i1 = std::clamp(static_cast<int>(std::floor((x1 - x0_) / h_)), 0, nx_ - 1);
+    const int j0 = std::clamp(static_cast<int>(std::floor((y0 - y0_) / h_)), 0, ny_ - 1);
+    const int j1 = std::clamp(static_cast<int>(std::floor((y1 - y0_) / h_)), 0, ny_ - 1);
+    // Cells without edges are wholly inside or wholly outside, and a block of them all alike.
+    for (int j = j0; j <= j1; ++j)
+        for (int i = i0; i <= i1; ++i) {
+            const auto c = static_cast<std::size_t>(j) * nx_ + i;
+            if (start_[c + 1] > start_[c]) return false;
+        }
+    return centre_inside_[static_cast<std::size_t>(j0) * nx_ + i0] == 0;
+}
+
 bool PolygonIndex::meets_segment(double ax, double ay, double bx, double by) const {
     if (edges_.empty()) return false;
     if (std::max(ax, bx) < x0_ || std::min(ax, bx) > x_max() || std::max(ay, by) < y0_ || std::min(ay, by) > y_max())

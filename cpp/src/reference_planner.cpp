@@ -29,14 +29,16 @@ struct MovePricer {
     Eigen::Vector2d start, goal;
 
     /// Time to go from a to b (horizontal points) leaving at t0; +inf when the current wins.
-    double time(const Eigen::Vector2d& a, const Eigen::Vector2d& b, double t0) const {
+    /// open: the move is known to lie in open water (no obstacle or land tests needed).
+    double time(const Eigen::Vector2d& a, const Eigen::Vector2d& b, double t0, bool open = false) const {
         const Eigen::Vector2d delta = b - a;
         const double l = delta.norm();
         if (l == 0.0) return 0.0;
         const Eigen::Vector3d d = Eigen::Vector3d(delta.x(), delta.y(), slope * l).normalized();
         const double dl3 = std::sqrt(l * l + slope * slope * l * l);
         const int n = std::max(samples_per_h, static_cast<int>(std::ceil(l / spacing)) * samples_per_h);
-        if (gaps) {
+        const bool check = gaps && !open;
+        if (check) {
             const Eigen::Vector3d A(a.x(), a.y(), depth), B(b.x(), b.y(), depth);
             if (!field.segment_clear(A, B)) return kInf;  // through an obstacle
             const double near = 2.0 * clearance;
@@ -46,13 +48,14 @@ struct MovePricer {
                 if (!field.segment_clear(A + n, B + n) || !field.segment_clear(A - n, B - n)) return kInf;
             }
         }
+        const CurrentField& water = open ? field.unobstructed() : field;
         double t = t0;
         for (int k = 0; k < n; ++k) {
             const Eigen::Vector2d mid = a + delta * ((k + 0.5) / n);
-            const double s = ground_speed(d, field.sample(mid.x(), mid.y(), depth, t), speed);
+            const double s = ground_speed(d, water.sample(mid.x(), mid.y(), depth, t), speed);
             if (!(s > 0.0)) return kInf;
             t += dl3 / n / s;
-            if (gaps) {  // every piece's end too, as path evaluation reads the samples themselves
+            if (check) {  // every piece's end too, as path evaluation reads the samples themselves
                 const Eigen::Vector2d end = a + delta * (static_cast<double>(k + 1) / n);
                 if (!field.sample(end.x(), end.y(), depth, t).allFinite()) return kInf;
             }
@@ -144,6 +147,9 @@ ReferencePath plan_once(const Eigen::Vector3d& start, const Eigen::Vector3d& goa
                             options.samples_per_move, field.has_gaps(), options.clearance, s2, g2};
     const auto moves = stencil(options.stencil_radius);
     const double goal_reach = (options.stencil_radius + 1) * h;
+    // Every move from a node (and its clearance offsets) lies within this box around it: where
+    // the field vouches for the box, the node's moves skip the exact obstacle tests.
+    const Eigen::Vector2d reach = Eigen::Vector2d::Constant(std::sqrt(2.0) * options.stencil_radius * h + options.clearance);
 
     std::vector<double> arrival(static_cast<std::size_t>(out.lattice_nodes), kInf);
     std::vector<int> previous(static_cast<std::size_t>(out.lattice_nodes), -1);
@@ -168,11 +174,12 @@ ReferencePath plan_once(const Eigen::Vector3d& start, const Eigen::Vector3d& goa
             }
         }
         const int ia = a % nx + i0, ja = a / nx + j0;
+        const bool open = pricer.gaps && field.region_clear(pa - reach, pa + reach, pricer.depth, pricer.depth);
         for (const auto& [di, dj] : moves) {
             const int ib = ia + di, jb = ja + dj;
             if (ib < i0 || ib > i1 || jb < j0 || jb > j1) continue;
             const int b = node_of(ib, jb);
-            const double tb = t + pricer.time(pa, position(b), t);
+            const double tb = t + pricer.time(pa, position(b), t, open);
             if (tb < arrival[b]) {
                 arrival[b] = tb;
                 previous[b] = a;

@@ -49,6 +49,20 @@ public:
         (void)b;
         return true;
     }
+    /// True when no point of the box [lo, hi] (x, y) between depths z_lo and z_hi can be
+    /// forbidden (land, an obstacle, no data), at any of the field's times; false when it may
+    /// be, or when the field cannot tell cheaply. Lets a planner skip the exact tests of moves
+    /// that lie in open water. By default: true exactly when the field has no gaps.
+    virtual bool region_clear(const Eigen::Vector2d& lo, const Eigen::Vector2d& hi, double z_lo, double z_hi) const {
+        (void)lo;
+        (void)hi;
+        (void)z_lo;
+        (void)z_hi;
+        return !has_gaps();
+    }
+    /// The field as it reads where region_clear() holds: a field that adds obstacles to a current
+    /// returns that current (cheaper to read); other fields return themselves.
+    virtual const CurrentField& unobstructed() const { return *this; }
     /// What the field does outside its data (analytic fields have data everywhere: Clamp).
     virtual OutOfDomain policy() const { return OutOfDomain::Clamp; }
     /// The first and last time the field has data for (s): ±inf for steady or analytic fields.
@@ -151,6 +165,7 @@ public:
     Velocity2 sample(double x, double y, double z, double t) const override;
     bool is_steady() const override { return values_.is_steady(); }
     bool has_gaps() const override { return values_.has_nan() || policy_ == OutOfDomain::Error; }
+    bool region_clear(const Eigen::Vector2d& lo, const Eigen::Vector2d& hi, double z_lo, double z_hi) const override;
     OutOfDomain policy() const override { return policy_; }
     double time_begin() const override { return values_.time_begin(); }
     double time_end() const override { return values_.time_end(); }

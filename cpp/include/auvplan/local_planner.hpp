@@ -82,7 +82,7 @@ struct LocalPath {
     bool feasible = false;
     PathStates states;                ///< per-sample states along points
     double straight_time = 0.0;       ///< the straight leg's time on the same samples (s; inf: unreachable)
-    double reference_time = 0.0;      ///< the coarse reference path's time, NaN when not searched
+    double reference_time = 0.0;      ///< the lattice path's time (the global stage's when it ran), NaN when not searched
     std::string solver;
     Status solver_status = Status::Failure;
     long evaluations = 0;             ///< every cost evaluation: seeds, search and polish
@@ -100,12 +100,6 @@ public:
     const LocalPathOptions& options() const { return options_; }
 
 private:
-    /// One search with these options: seeds, the solver, the polish. The lattice seed reads
-    /// lattice_field when given (a cheaper copy of field), field otherwise.
-    static LocalPath search(const LocalPathOptions& options, const Eigen::Vector3d& start, const Eigen::Vector3d& goal,
-                            const CurrentField& field, const Vehicle& vehicle,
-                            const CurrentField* lattice_field = nullptr);
-
     LocalPathOptions options_;
 };
 

@@ -50,6 +50,9 @@ public:
     /// segment_blocked for a segment whose ends are known to be free (the planners' case: they
     /// read every sample on its own), so the ends are not tested again.
     bool crossed(const Eigen::Vector3d& a, const Eigen::Vector3d& b) const;
+    /// True when every point of the box [lo, hi] (x, y) between depths z_lo and z_hi is surely
+    /// free (conservative: false when unsure; always false with a seabed, not located here).
+    bool region_clear(const Eigen::Vector2d& lo, const Eigen::Vector2d& hi, double z_lo, double z_hi) const;
 
     const std::vector<NoGoZone>& zones() const { return zones_; }
     const std::shared_ptr<const Bathymetry>& seabed() const { return seabed_; }
@@ -77,6 +80,10 @@ public:
     Velocity2 velocity(double x, double y, double z, double t) const override;
     Velocity2 sample(double x, double y, double z, double t) const override;
     bool segment_clear(const Eigen::Vector3d& a, const Eigen::Vector3d& b) const override;
+    bool region_clear(const Eigen::Vector2d& lo, const Eigen::Vector2d& hi, double z_lo, double z_hi) const override {
+        return obstacles_->region_clear(lo, hi, z_lo, z_hi) && field_->region_clear(lo, hi, z_lo, z_hi);
+    }
+    const CurrentField& unobstructed() const override { return field_->unobstructed(); }
     bool is_steady() const override { return field_->is_steady(); }
     bool has_gaps() const override { return true; }
     OutOfDomain policy() const override { return field_->policy(); }

@@ -20,6 +20,9 @@ public:
     bool contains(double x, double y) const;
     /// True when the segment a -> b has a point inside the area or on its boundary.
     bool meets_segment(double ax, double ay, double bx, double by) const;
+    /// True when the box [x0, x1] x [y0, y1] surely holds no point of the area: no edge passes
+    /// through a cell it overlaps and those cells are outside. False when it may (conservative).
+    bool box_clear(double x0, double y0, double x1, double y1) const;
     bool empty() const { return edges_.empty(); }
     double x_min() const { return x0_; }
     double y_min() const { return y0_; }
