@@ -66,7 +66,7 @@ bench: python
 	$(VENV)/bin/python -m pip install -q ".[bench]"
 	$(VENV)/bin/python benchmarks/optimizers.py
 	$(VENV)/bin/python benchmarks/local_paths.py
-	$(VENV)/bin/python benchmarks/obstacle_legs.py
+	$(VENV)/bin/python benchmarks/local_paths.py --obstacles
 	$(VENV)/bin/python benchmarks/routes.py
 	$(VENV)/bin/python benchmarks/missions.py
 	$(VENV)/bin/python benchmarks/currents.py

@@ -13,12 +13,22 @@ Vehicle.paper() (5.5 kn, pitch 20 deg, yaw rate 17 deg/s), physical cost model. 
   the same DE calling auvplan's LocalPathProblem.evaluate from Python.
 
 Every path is timed on the same 201 arc-length samples with ap.evaluate_path.
+
+With --obstacles: legs that must go around (benchmarks/obstacle_cases.py: discs, a wall with a gap,
+archipelagos and round islands in vortices, current barriers), each against the better of two
+independent optimal-time references, a fine lattice (500 cells, 6-ring stencil) and a level-set
+front (benchmarks/level_set.py, 300 cells along the leg), and the analytic optimum where there is
+one; beside the default reference planner and scipy's differential evolution on the same problem.
+Every flown path is checked against the input polygons by a test written there, not the library's.
+
 Usage: python benchmarks/local_paths.py [--legs 50] [--out benchmarks/results/local_paths.md]
+       python benchmarks/local_paths.py --obstacles [--out benchmarks/results/local_paths_obstacles.md]
 """
 
 from __future__ import annotations
 
 import argparse
+import math
 import platform
 import statistics
 import time
@@ -30,6 +40,8 @@ from scipy.interpolate import BSpline, RegularGridInterpolator
 from scipy.optimize import differential_evolution
 
 import auvplan as ap
+import level_set
+import obstacle_cases
 
 EXTENT = 10000.0
 MAP = (0.0, EXTENT, 0.0, EXTENT, 0.0, 100.0)
@@ -239,12 +251,90 @@ def table(legs, methods, rows, reference_rows, agreement) -> str:
     return "\n".join(out)
 
 
+def obstacle_run(n_arch: int, n_round: int, n_barrier: int) -> str:
+    """The --obstacles table (see the module's docstring)."""
+    V = obstacle_cases.V
+    rows = []
+    keys = ["auvplan", "reference (default lattice)", "scipy DE (auvplan cost)"]
+    summary, times, bad = {k: [] for k in keys}, {k: [] for k in keys}, {k: 0 for k in keys}
+    refs = []
+    for name, base, rings, a, b, analytic in obstacle_cases.cases(n_arch, n_round, n_barrier):
+        field = ap.obstacles.obstruct(base, [ap.NoGoZone([r]) for r in rings]) if rings else base
+        fine = ap.reference_path(a, b, field, V.speed, grid_cells=500, stencil_radius=6).travel_time
+
+        def current(x, y, base=base):
+            return base.velocity(np.column_stack([x, y]))
+
+        def blocked(x, y, rings=rings):
+            p = np.column_stack([x, y])
+            return np.any([obstacle_cases.inside(r, p) for r in rings], axis=0) if rings else np.zeros(len(p), bool)
+
+        front = level_set.arrival_time(a, b, current, V.speed, blocked=blocked, cells=300, margin=0.4)
+        best = min([fine, front] + ([analytic] if analytic else []))
+        refs.append((fine / best, front / best))
+        leg, t_leg = timed(lambda: ap.plan_local_path(a, b, field, V, seed=1))
+        ref, t_ref = timed(lambda: ap.reference_path(a, b, field, V.speed))
+        problem = ap.LocalPathProblem(a, b, field, V, ap.LocalPathProblemOptions())
+        popsize = 15
+        maxiter = max(1, max(leg.evaluations, 1) // (popsize * problem.dimension) - 1)
+        de, t_de = timed(lambda: differential_evolution(lambda x: problem.evaluate(x).cost, problem.bounds,
+                                                        maxiter=maxiter, popsize=popsize, tol=0.0, polish=False,
+                                                        seed=1, x0=problem.straight()))
+        de_eval = ap.evaluate_path(problem.path(de.x, 201), field, V)
+        results = {"auvplan": (leg.travel_time if leg.status == "feasible" else math.inf, leg.points, t_leg),
+                   "reference (default lattice)": (ref.travel_time, ref.points, t_ref),
+                   "scipy DE (auvplan cost)": (de_eval.travel_time if de_eval.feasible else math.inf,
+                                               problem.path(de.x, 201), t_de)}
+        cells = []
+        for key, (t, pts, sec) in results.items():
+            ratio = t / best
+            summary[key].append(ratio)
+            times[key].append(sec)
+            v = obstacle_cases.violations(rings, pts) if len(pts) else 0
+            bad[key] += v
+            cells.append(f"{100 * (ratio - 1):+.2f} % ({sec * 1e3:.0f} ms, {v} in land)" if math.isfinite(ratio)
+                         else f"no path ({sec * 1e3:.0f} ms)")
+        rows.append(f"| {name} | {best:.1f} | {100 * (fine / best - 1):+.2f} % | {100 * (front / best - 1):+.2f} % | "
+                    + " | ".join(cells) + " |")
+        print(rows[-1], flush=True)
+
+    def gaps(key):
+        r = np.array(summary[key])
+        fin = r[np.isfinite(r)]
+        return (f"{100 * (np.median(r) - 1):+.2f} %" if np.all(np.isfinite(r)) else f"{np.sum(~np.isfinite(r))} without a path",
+                f"{100 * (fin.max() - 1):+.2f} %" if fin.size else "-",
+                f"{np.mean(r <= 1.01) * 100:.0f} %", f"{statistics.median(times[key]) * 1e3:.0f} ms", bad[key])
+    text = [
+        "# Legs around obstacles and current barriers", "",
+        f"Produced by `python benchmarks/local_paths.py --obstacles` (auvplan {ap.__version__}, scipy "
+        f"{scipy.__version__}, Python {platform.python_version()}, {platform.machine()}); vehicle `Vehicle.paper()`, "
+        "physical model. The optimum: the better of a fine lattice (500 cells, 6-ring stencil), a level-set front "
+        "(300 cells along the leg) and the analytic optimum where there is one; the two reference columns are each's "
+        "excess over it. Each planner's cell: its time over the optimum, its wall time, and its flown samples or "
+        "segments found in land by an independent point-in-polygon and crossing test.", "",
+        "| case | optimum (s) | fine lattice | level set | auvplan `plan_local_path` | reference planner (default "
+        "lattice) | scipy DE on the same problem (auvplan's budget) |", "|---|---|---|---|---|---|---|", *rows, "",
+        "| method | median gap | worst gap | within 1 % | median time | samples in land |", "|---|---|---|---|---|---|",
+        *[f"| {k} | " + " | ".join(map(str, gaps(k))) + " |" for k in keys], "",
+        "The references' polylines and fronts have no vehicle limits; auvplan's and DE's paths are B-splines checked "
+        "against the vehicle's limits.",
+    ]
+    return "\n".join(text) + "\n"
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--legs", type=int, default=50)
-    parser.add_argument("--out", type=Path, default=Path(__file__).parent / "results" / "local_paths.md")
+    parser.add_argument("--obstacles", action="store_true", help="legs that must go around (see above)")
+    parser.add_argument("--out", type=Path)
     args = parser.parse_args()
-    text = table(*run(args.legs))
+    results = Path(__file__).parent / "results"
+    if args.obstacles:
+        args.out = args.out or results / "local_paths_obstacles.md"
+        text = obstacle_run(12, 6, 6)
+    else:
+        args.out = args.out or results / "local_paths.md"
+        text = table(*run(args.legs))
     print(text)
     args.out.parent.mkdir(parents=True, exist_ok=True)
     args.out.write_text(text)

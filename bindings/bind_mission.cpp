@@ -60,7 +60,8 @@ void bind_mission(py::module_& m) {
         .def_readonly("compute_time", &MissionReport::compute_time)
         .def_readonly("mission_cost", &MissionReport::mission_cost)
         .def_readonly("score", &MissionReport::score)
-        .def_readonly("warnings", &MissionReport::warnings);
+        .def_readonly("warnings", &MissionReport::warnings)
+        .def_readonly("dropped_edges", &MissionReport::dropped_edges);
 
     py::class_<MissionSupervisor>(m, "MissionSupervisor",
                                   "Plans a route, plans and flies its legs, re-routes when a leg runs late")

@@ -88,6 +88,28 @@ void bind_route_planner(py::module_& m) {
         py::arg("field") = nullptr, py::arg("delays") = py::none(),
         "(m, 2) expected edge times t_ij: column 0 along edges[k], column 1 back (inf: the current wins)");
 
+    py::class_<DroppedEdge>(m, "DroppedEdge", "An edge direction that cannot be flown, and why.")
+        .def_readonly("edge", &DroppedEdge::edge, "index into graph.edges")
+        .def_readonly("from_node", &DroppedEdge::from_node)
+        .def_readonly("to_node", &DroppedEdge::to_node)
+        .def_readonly("reason", &DroppedEdge::reason)
+        .def("__repr__", [](const DroppedEdge& d) {
+            return "DroppedEdge(edge=" + std::to_string(d.edge) + ", " + std::to_string(d.from_node) + " -> " +
+                   std::to_string(d.to_node) + ": " + d.reason + ")";
+        });
+
+    m.def(
+        "dropped_edges",
+        [](const OperatingGraph& graph, py::object edge_times, const Vehicle& vehicle, std::shared_ptr<CurrentField> field) {
+            const Eigen::MatrixX2d times = to_matrix(edge_times, "edge_times", 2);
+            py::gil_scoped_release release;
+            return dropped_edges(graph, times, vehicle, field.get());
+        },
+        py::arg("graph"), py::arg("edge_times"), py::arg("vehicle"), py::kw_only(), py::arg("field") = nullptr,
+        "The infinite directions of edge_times (from expected_edge_times), each with its reason: an end out of "
+        "the water, land or an obstacle across the straight line with no way round, or a current the vehicle "
+        "cannot beat.");
+
     m.def(
         "check_route",
         [](const OperatingGraph& graph, py::object nodes, const RouteRequest& request) {

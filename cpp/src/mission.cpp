@@ -53,6 +53,15 @@ MissionSupervisor::MissionSupervisor(const OperatingGraph& graph, const CurrentF
     report_.visited = {start};
     require_data_times(field_, battery_time, "planning_field");
     edge_times_ = expected_edge_times(graph_, vehicle_, options_.edge_cost_model, &field_);
+    report_.dropped_edges = dropped_edges(graph_, edge_times_, vehicle_, &field_);
+    if (!report_.dropped_edges.empty()) {
+        const DroppedEdge& d = report_.dropped_edges.front();
+        report_.warnings.push_back(std::to_string(report_.dropped_edges.size()) + " of " +
+                                   std::to_string(2 * graph_.n_edges()) +
+                                   " edge directions cannot be flown and are not used (report.dropped_edges lists "
+                                   "each with its reason); the first, " + std::to_string(d.from_node) + " -> " +
+                                   std::to_string(d.to_node) + ": " + d.reason);
+    }
     // At the start nothing is lost by not setting out: the reserve is kept strictly.
     const Route route = plan_from(start, battery_time, /*may_spend_margins=*/false);
     if (route.status != RouteStatus::Feasible) {

@@ -1,6 +1,7 @@
 #include "auvplan/route_planner.hpp"
 
 #include <chrono>
+#include <cstdio>
 #include <functional>
 #include <cmath>
 #include <limits>
@@ -8,6 +9,7 @@
 
 #include "auvplan/detail/check.hpp"
 #include "auvplan/detail/random.hpp"
+#include "auvplan/obstacles.hpp"
 #include "auvplan/reference_planner.hpp"
 #include "route_search.hpp"
 
@@ -112,6 +114,57 @@ Eigen::MatrixX2d expected_edge_times(const OperatingGraph& graph, const Vehicle&
         }
     }
     return times;
+}
+
+namespace {
+/// Why the point has no water: an obstacle's own reason when the field carries obstacles.
+std::string no_water_reason(const CurrentField& field, const Eigen::Vector3d& p) {
+    if (const auto* o = dynamic_cast<const ObstructedField*>(&field)) {
+        const std::string r = o->obstacles()->reason(p);
+        if (!r.empty()) return r;
+    }
+    return field.sample(p.x(), p.y(), p.z(), 0.0).allFinite() ? "an obstacle" : "land or no current data";
+}
+
+std::string at_text(const Eigen::Vector3d& p) {
+    char text[96];
+    std::snprintf(text, sizeof text, "(x = %.1f, y = %.1f)", p.x(), p.y());
+    return text;
+}
+
+std::string drop_reason(const OperatingGraph& graph, int from, int to, const Vehicle& vehicle, const CurrentField* field) {
+    const Eigen::Vector3d a = graph.position(from), b = graph.position(to);
+    if (field == nullptr) return "no current field to price it";
+    for (const auto& [node, p] : {std::pair{from, a}, std::pair{to, b}})
+        if (!field->sample(p.x(), p.y(), p.z(), 0.0).allFinite())
+            return "node " + std::to_string(node) + " at " + at_text(p) + " is not in the water: " + no_water_reason(*field, p);
+    const int n = std::max(8, static_cast<int>(std::ceil((b - a).norm() / 100.0)));
+    Eigen::Vector3d previous = a;
+    for (int k = 1; k <= n; ++k) {
+        const Eigen::Vector3d p = a + (b - a) * (static_cast<double>(k) / n);
+        if (!field->sample(p.x(), p.y(), p.z(), 0.0).allFinite() || !field->segment_clear(previous, p))
+            return "the straight line is blocked near " + at_text(p) + " (" + no_water_reason(*field, p) +
+                   ") and no way round was found within the lattice's window";
+        previous = p;
+    }
+    return "the current beats the vehicle (speed " + detail::to_text(vehicle.speed) +
+           " m/s) on the straight line" + (field->has_gaps() ? " and on every way round found" : "");
+}
+}  // namespace
+
+std::vector<DroppedEdge> dropped_edges(const OperatingGraph& graph, const Eigen::MatrixX2d& edge_times,
+                                       const Vehicle& vehicle, const CurrentField* field) {
+    const int m = graph.n_edges();
+    if (edge_times.rows() != m)
+        detail::fail_argument("edge_times.shape[0]", edge_times.rows(), "must be the number of edges (" + std::to_string(m) + ")");
+    std::vector<DroppedEdge> out;
+    for (int k = 0; k < m; ++k)
+        for (int c = 0; c < 2; ++c) {
+            if (std::isfinite(edge_times(k, c))) continue;
+            const int from = graph.edges()(k, c), to = graph.edges()(k, 1 - c);
+            out.push_back({k, from, to, drop_reason(graph, from, to, vehicle, field)});
+        }
+    return out;
 }
 
 void RouteRequest::validate(const OperatingGraph& graph) const {

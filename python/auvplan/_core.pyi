@@ -469,6 +469,15 @@ def expected_edge_times(
     graph: OperatingGraph, vehicle: Vehicle, *, cost_model: str = "physical", field: Optional[CurrentField] = None,
     delays: Optional[ArrayLike] = None,
 ) -> FloatArray: ...
+class DroppedEdge:
+    edge: int
+    from_node: int
+    to_node: int
+    reason: str
+
+def dropped_edges(
+    graph: OperatingGraph, edge_times: ArrayLike, vehicle: Vehicle, *, field: Optional[CurrentField] = None,
+) -> list[DroppedEdge]: ...
 def check_route(graph: OperatingGraph, nodes: Sequence[int], request: RouteRequest) -> str: ...
 def route_time_fit_cost(route_time: float, battery_time: float) -> float: ...
 
@@ -520,6 +529,7 @@ class MissionReport:
     mission_cost: float
     score: float
     warnings: list[str]
+    dropped_edges: list[DroppedEdge]
 
 class MissionSupervisor:
     current_node: int

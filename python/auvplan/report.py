@@ -45,6 +45,8 @@ def report_to_dict(report: "_core.MissionReport", *, paths: bool = False) -> Dic
         "mission_cost": _number(report.mission_cost),
         "score": report.score,
         "warnings": list(report.warnings),
+        "dropped_edges": [{"edge": d.edge, "from_node": d.from_node, "to_node": d.to_node, "reason": d.reason}
+                          for d in report.dropped_edges],
         "legs": legs,
         "reroutes": [
             {"at_node": r.at_node, "reason": r.reason, "old_route": list(r.old_route), "new_route": list(r.new_route),

@@ -1,11 +1,15 @@
 // The local path planner against Zermelo problems with known optima, kinematic limits,
 // time-varying currents, unreachable legs and its own contract (determinism, logs, warm start).
 #include <auvplan/local_planner.hpp>
+#include <auvplan/reference_planner.hpp>
 #include <auvplan/units.hpp>
 #include <auvplan/zermelo.hpp>
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
+#include <utility>
+#include <vector>
 
 using namespace auvplan;
 
@@ -238,5 +242,59 @@ TEST(LocalPlanner, RejectsBadInput) {
         FAIL();
     } catch (const std::invalid_argument& e) {
         EXPECT_NE(std::string(e.what()).find("samples = 2"), std::string::npos) << e.what();
+    }
+}
+
+namespace {
+/// Strong Lamb vortices (peak 1.2-2 times the vehicle speed) on and near the straight leg
+/// (0, 0) -> (length, 0): the current bars the straight line and the way round is not obvious.
+LambVortexField barrier_field(std::uint64_t seed, double& length) {
+    std::mt19937_64 rng(seed);
+    std::uniform_real_distribution<double> u01(0.0, 1.0);
+    const int k = 2 + static_cast<int>(u01(rng) * 3);
+    length = 5000.0 + 4000.0 * u01(rng);
+    Eigen::MatrixX2d centers(k, 2);
+    Eigen::VectorXd radii(k), circulation(k);
+    const double a = LambVortexField::peak_radius_ratio(), speed = Vehicle::paper().speed;
+    for (int i = 0; i < k; ++i) {
+        centers(i, 0) = length * (0.25 + 0.5 * (i + u01(rng)) / k);
+        centers(i, 1) = 600.0 * (u01(rng) - 0.5);
+        radii(i) = 500.0 + 500.0 * u01(rng);
+        const double peak = (1.2 + 0.8 * u01(rng)) * speed * (u01(rng) < 0.5 ? -1.0 : 1.0);
+        circulation(i) = peak * 2.0 * units::kPi * a * radii(i) / (1.0 - std::exp(-a * a));
+    }
+    return LambVortexField(centers, radii, circulation);
+}
+}  // namespace
+
+TEST(LocalPlanner, CurrentBarrierAcrossTheStraightLegIsFlownRound) {
+    // A case the planner once flew 22 % slower than the fine lattice (trapped on the wrong side
+    // of the vortices from every seed), then seeded fields of the same kind: the global stage
+    // must bring each within 1 % of a fine lattice reference.
+    std::vector<std::pair<LambVortexField, double>> cases;
+    Eigen::MatrixX2d centers(3, 2);
+    centers << 3596.1, 345.0, 4659.5, -709.6, 6035.1, 368.6;
+    cases.emplace_back(LambVortexField(centers, Eigen::Vector3d(572.7, 703.3, 955.0),
+                                       Eigen::Vector3d(19695.8, 36403.2, -40764.6)),
+                       8272.5);
+    for (std::uint64_t seed : {1u, 2u, 3u}) {
+        double length = 0.0;
+        LambVortexField field = barrier_field(seed, length);
+        cases.emplace_back(std::move(field), length);
+    }
+    const Vehicle v = Vehicle::paper();
+    ReferencePlannerOptions fine;
+    fine.grid_cells = 256;
+    fine.stencil_radius = 4;
+    for (std::size_t c = 0; c < cases.size(); ++c) {
+        SCOPED_TRACE("case " + std::to_string(c));
+        const Eigen::Vector3d a(0, 0, 10), b(cases[c].second, 0, 10);
+        const double reference = plan_reference_path(a, b, cases[c].first, v.speed, fine).travel_time;
+        ASSERT_TRUE(std::isfinite(reference));
+        for (std::uint64_t seed : {1u, 2u}) {
+            const LocalPath p = plan_local_path(a, b, cases[c].first, v, seeded(seed));
+            EXPECT_EQ(p.status, LocalPathStatus::Feasible) << p.message;
+            EXPECT_LE(p.travel_time, 1.01 * reference) << "seed " << seed;
+        }
     }
 }

@@ -100,3 +100,27 @@ def test_a_scenario_with_islands_never_flies_into_them(tmp_path):
     round_island = 2 * math.sqrt(1500.0 ** 2 - 900.0 ** 2) + 900.0 * (math.pi - 2 * math.acos(900.0 / 1500.0))
     assert np.isfinite(t).all()
     assert (t > round_island / (1.5 * speed)).all() and (t < round_island / (0.5 * speed)).all()
+
+
+def test_edges_that_cannot_be_flown_are_dropped_with_their_reason():
+    # A lagoon: node 1 sits in the water inside a closed ring of land, node 2 on a rock; 0 and 3
+    # are in open water, and the edge 0-3 is clear.
+    lagoon = [island(5000, 5000, 1200), island(5000, 5000, 900)]  # a ring of land (even-odd)
+    zones = [ap.NoGoZone(lagoon, name="atoll"), ap.NoGoZone([island(1500, 8000, 400)], name="rock")]
+    field = ap.obstacles.obstruct(ap.UniformCurrentField(0.0, 0.0), zones)
+    graph = ap.OperatingGraph([[1000.0, 1000.0, 10.0], [5000.0, 5000.0, 10.0], [1500.0, 8000.0, 10.0],
+                               [9000.0, 1000.0, 10.0]], [[0, 1], [0, 2], [0, 3]])
+    v = ap.Vehicle.paper()
+    times = ap.expected_edge_times(graph, v, field=field)
+    assert np.isfinite(times[2]).all() and not np.isfinite(times[:2]).any()
+    dropped = ap.dropped_edges(graph, times, v, field=field)
+    assert [(d.edge, d.from_node, d.to_node) for d in dropped] == [(0, 0, 1), (0, 1, 0), (1, 0, 2), (1, 2, 0)]
+    assert "blocked" in dropped[0].reason and "atoll" in dropped[0].reason and "no way round" in dropped[0].reason
+    assert "atoll" in dropped[1].reason
+    for d in dropped[2:]:
+        assert "node 2" in d.reason and "not in the water" in d.reason and "rock" in d.reason
+    # The mission reports them, and never plans through them.
+    report = ap.MissionSupervisor(graph, field, v, 10000.0, 0, 3).run(field)
+    assert [(d.from_node, d.to_node) for d in report.dropped_edges] == [(0, 1), (1, 0), (0, 2), (2, 0)]
+    assert any("4 of 6 edge directions cannot be flown" in w for w in report.warnings)
+    assert 1 not in report.visited and 2 not in report.visited

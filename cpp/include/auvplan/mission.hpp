@@ -98,6 +98,9 @@ struct MissionReport {
     /// What the operator should know about the plan's inputs: e.g. that the mission ran past the
     /// current data's last time and the field held its last snapshot (out_of_domain = 'clamp').
     std::vector<std::string> warnings;
+    /// The edge directions that cannot be flown (land, obstacles, a current the vehicle cannot
+    /// beat): the route planner never uses them; each with its reason (one warning sums them up).
+    std::vector<DroppedEdge> dropped_edges;
 };
 
 class MissionSupervisor {

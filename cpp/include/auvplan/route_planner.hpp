@@ -40,6 +40,19 @@ double route_time_fit_cost(double route_time, double battery_time);
 Eigen::MatrixX2d expected_edge_times(const OperatingGraph& graph, const Vehicle& vehicle, CostModel model,
                                      const CurrentField* field = nullptr, const Eigen::VectorXd& delays = {});
 
+/// An edge direction that cannot be flown (its expected time is infinite), and why.
+struct DroppedEdge {
+    int edge = -1;           ///< index into graph.edges()
+    int from_node = -1, to_node = -1;  ///< the direction
+    std::string reason;
+};
+
+/// The infinite directions of edge_times (as from expected_edge_times), each with its reason read
+/// from the field: an end where there is no water or no data, land or an obstacle across the
+/// straight line with no way round found, or a current that beats the vehicle.
+std::vector<DroppedEdge> dropped_edges(const OperatingGraph& graph, const Eigen::MatrixX2d& edge_times,
+                                       const Vehicle& vehicle, const CurrentField* field);
+
 /// One planning request: from any node with a remaining budget, for the supervisor's re-plans too.
 struct RouteRequest {
     int start = 0;
