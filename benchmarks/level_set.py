@@ -9,7 +9,10 @@ V the vehicle's speed through the water (0 inside obstacles, where u is 0 too) a
 (steady, sampled on the grid). The arrival time at the goal is the first time phi(goal) <= 0,
 interpolated between steps. Second-order ENO differences, upwind for both terms (the Godunov rule
 for V |grad phi|, the current's sign for u . grad phi), second-order Runge-Kutta (Heun) in time,
-a CFL number of 0.4. The front starts as the exact circle of a short time tau in the current at the
+a CFL number of 0.4. No difference crosses an obstacle's boundary (first order beside one), and
+phi is re-set every four steps to the signed distance to the front measured round the obstacles
+(scikit-fmm's fast marching on the masked grid): without it the levels behind an obstacle would
+move on as if it were not there. The front starts as the exact circle of a short time tau in the current at the
 start (radius V tau = 8 cells about start + u tau), so the point source needs no resolving.
 
 Its error is first-to-second order in the spacing; `--check` in local_paths.py measures it on the
@@ -23,34 +26,41 @@ import math
 import numpy as np
 
 
-def _eno2(phi: np.ndarray, h: float, axis: int) -> tuple[np.ndarray, np.ndarray]:
-    """Backward and forward second-order ENO differences along axis (edge-padded)."""
-    p = np.pad(phi, [(2, 2) if a == axis else (0, 0) for a in range(phi.ndim)], mode="edge")
-    n = phi.shape[axis]
+def _shifted(a: np.ndarray, k: int, axis: int) -> np.ndarray:
+    """a[i + k] along axis, edge-padded."""
+    p = np.pad(a, [(2, 2) if ax == axis else (0, 0) for ax in range(a.ndim)], mode="edge")
+    return np.take(p, np.arange(2 + k, 2 + k + a.shape[axis]), axis=axis)
 
-    def s(k):  # p shifted: index i + k of the original
-        return np.take(p, np.arange(2 + k, 2 + k + n), axis=axis)
 
-    d1m = (s(0) - s(-1)) / h
-    d1p = (s(1) - s(0)) / h
-    d2m = (s(0) - 2 * s(-1) + s(-2)) / h
-    d2c = (s(1) - 2 * s(0) + s(-1)) / h
-    d2p = (s(2) - 2 * s(1) + s(0)) / h
+def _eno2(phi: np.ndarray, h: float, axis: int, land: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Backward and forward differences along axis: second-order ENO where the stencil is all
+    water, first order where it touches land, and none across a land neighbour (no information
+    crosses an obstacle's boundary)."""
+    s = {k: _shifted(phi, k, axis) for k in range(-2, 3)}
+    w = {k: ~_shifted(land, k, axis) for k in range(-2, 3)}
+    d1m = (s[0] - s[-1]) / h
+    d1p = (s[1] - s[0]) / h
+    d2m = (s[0] - 2 * s[-1] + s[-2]) / h
+    d2c = (s[1] - 2 * s[0] + s[-1]) / h
+    d2p = (s[2] - 2 * s[1] + s[0]) / h
     minmod_m = np.where(np.abs(d2m) < np.abs(d2c), d2m, d2c)
     minmod_p = np.where(np.abs(d2c) < np.abs(d2p), d2c, d2p)
-    return d1m + 0.5 * minmod_m, d1p - 0.5 * minmod_p
+    all_m, all_p = w[-2] & w[-1] & w[1], w[-1] & w[1] & w[2]
+    dm = np.where(w[-1], d1m + np.where(all_m, 0.5 * minmod_m, 0.0), 0.0)
+    dp = np.where(w[1], d1p - np.where(all_p, 0.5 * minmod_p, 0.0), 0.0)
+    return dm, dp
 
 
-def _rate(phi, h, speed, u, v):
+def _rate(phi, h, speed, u, v, land):
     """-(V |grad phi| + u . grad phi), upwind."""
-    dxm, dxp = _eno2(phi, h, 1)
-    dym, dyp = _eno2(phi, h, 0)
+    dxm, dxp = _eno2(phi, h, 1, land)
+    dym, dyp = _eno2(phi, h, 0, land)
     # Godunov for V |grad phi| with V >= 0 (front moving outward).
     gx = np.maximum(np.maximum(dxm, 0.0) ** 2, np.minimum(dxp, 0.0) ** 2)
     gy = np.maximum(np.maximum(dym, 0.0) ** 2, np.minimum(dyp, 0.0) ** 2)
     grad = np.sqrt(gx + gy)
     adv = np.where(u > 0, u * dxm, u * dxp) + np.where(v > 0, v * dym, v * dyp)
-    return -(speed * grad + adv)
+    return np.where(land, 0.0, -(speed * grad + adv))
 
 
 def arrival_time(start, goal, current, speed: float, blocked=None, cells: int = 300, margin: float = 0.3,
@@ -93,9 +103,19 @@ def arrival_time(start, goal, current, speed: float, blocked=None, cells: int = 
 
     limit = max_time if max_time is not None else 20.0 * L / speed
     previous = at_goal(phi)
+    land = F == 0.0
+    if land.any():
+        import skfmm  # scikit-fmm: fast-marching distances that go round masked cells
+    steps = 0
     while t < limit:
-        k1 = _rate(phi, h, F, u, v)
-        k2 = _rate(phi + dt * k1, h, F, u, v)
+        if land.any() and steps % 4 == 0:
+            # Every level but the front moves too, straight past an obstacle: re-set phi to the
+            # signed distance to the front measured round the obstacles (land cells keep theirs),
+            # so that no level can arrive behind one before the front.
+            phi = np.where(land, phi, np.ma.filled(skfmm.distance(np.ma.MaskedArray(phi, mask=land), dx=h), 0.0))
+        steps += 1
+        k1 = _rate(phi, h, F, u, v, land)
+        k2 = _rate(phi + dt * k1, h, F, u, v, land)
         phi = phi + 0.5 * dt * (k1 + k2)
         now = at_goal(phi)
         if now <= 0.0:

@@ -119,7 +119,7 @@ ReferencePath plan_once(const Eigen::Vector3d& start, const Eigen::Vector3d& goa
         out.travel_time = evaluate_path(points, field, vehicle, eval_options).travel_time;
         out.reachable = std::isfinite(out.travel_time);
         out.points = std::move(points);
-        if (!out.reachable) out.message = "the current beats the vehicle on the path found";
+        out.message = out.reachable ? "" : "the current beats the vehicle on the path found";
         return out;
     };
     if (L == 0.0) {  // a purely vertical leg: the current does not change its time
@@ -211,6 +211,8 @@ ReferencePath plan_once(const Eigen::Vector3d& start, const Eigen::Vector3d& goa
         at.push_back(best_goal);
     }
 
+    const std::vector<Eigen::Vector2d> raw = v;  // kept for the fallback at the end
+
     // Shortcuts: replace a run of vertices by one straight move when that move reaches the run's
     // end no later (safe in a time-varying field too: arriving earlier never hurts, FIFO).
     const std::size_t lookahead = 48;
@@ -238,6 +240,8 @@ ReferencePath plan_once(const Eigen::Vector3d& start, const Eigen::Vector3d& goa
         at = std::move(nat);
         if (!changed) break;
     }
+
+    const std::vector<Eigen::Vector2d> shortened = v;
 
     // Densify to about one vertex per lattice spacing, then relax the vertices off the lattice:
     // each interior vertex slides across the track to where its two moves are fastest (golden
@@ -286,23 +290,35 @@ ReferencePath plan_once(const Eigen::Vector3d& start, const Eigen::Vector3d& goa
     }
 
     // Depth in proportion to horizontal distance; samples_per_move points per vertex gap.
-    std::vector<double> cum{0.0};
-    for (std::size_t k = 1; k < v.size(); ++k) cum.push_back(cum.back() + (v[k] - v[k - 1]).norm());
-    std::vector<Eigen::Vector3d> pts;
-    for (std::size_t k = 0; k + 1 < v.size(); ++k) {
-        const int pieces = options.samples_per_move;
-        for (int q = 0; q < pieces; ++q) {
-            const double f = static_cast<double>(q) / pieces;
-            const Eigen::Vector2d p = v[k] + (v[k + 1] - v[k]) * f;
-            const double along = cum[k] + (cum[k + 1] - cum[k]) * f;
-            pts.emplace_back(p.x(), p.y(), start.z() + (goal.z() - start.z()) * along / cum.back());
+    auto to_points = [&](const std::vector<Eigen::Vector2d>& verts) {
+        std::vector<double> cum{0.0};
+        for (std::size_t k = 1; k < verts.size(); ++k) cum.push_back(cum.back() + (verts[k] - verts[k - 1]).norm());
+        std::vector<Eigen::Vector3d> pts;
+        for (std::size_t k = 0; k + 1 < verts.size(); ++k) {
+            const int pieces = options.samples_per_move;
+            for (int q = 0; q < pieces; ++q) {
+                const double f = static_cast<double>(q) / pieces;
+                const Eigen::Vector2d p = verts[k] + (verts[k + 1] - verts[k]) * f;
+                const double along = cum[k] + (cum[k + 1] - cum[k]) * f;
+                pts.emplace_back(p.x(), p.y(), start.z() + (goal.z() - start.z()) * along / cum.back());
+            }
         }
+        pts.push_back(goal);
+        Eigen::MatrixX3d points(static_cast<Eigen::Index>(pts.size()), 3);
+        for (std::size_t k = 0; k < pts.size(); ++k) points.row(static_cast<Eigen::Index>(k)) = pts[k].transpose();
+        points.row(0) = start.transpose();
+        return points;
+    };
+    // The moves were priced at the leg's mean depth, and the seabed is checked at points along
+    // them: the path as sampled here (its own depths, other points) can still touch what a
+    // move's test passed. Then the path before the relaxation, or before the shortcuts, serves.
+    const ReferencePath relaxed = finish(to_points(v));
+    if (relaxed.reachable || !field.has_gaps()) return relaxed;
+    for (const auto* fallback : {&shortened, &raw}) {
+        ReferencePath r = finish(to_points(*fallback));
+        if (r.reachable) return r;
     }
-    pts.push_back(goal);
-    Eigen::MatrixX3d points(static_cast<Eigen::Index>(pts.size()), 3);
-    for (std::size_t k = 0; k < pts.size(); ++k) points.row(static_cast<Eigen::Index>(k)) = pts[k].transpose();
-    points.row(0) = start.transpose();
-    return finish(points);
+    return relaxed;
 }
 
 }  // namespace

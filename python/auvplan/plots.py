@@ -85,6 +85,7 @@ def plot_field(
     uv = field.sample(np.column_stack([gx.ravel(), gy.ravel()]), t=t)  # NaN (blank) on land and off the data
     u, v = uv[:, 0].reshape(gx.shape), uv[:, 1].reshape(gx.shape)
     speed = np.hypot(u, v)
+    _draw_land(ax, field, (x0, x1, y0, y1), t)
     if kind == "quiver":
         q = ax.quiver(gx, gy, u, v, speed, cmap="viridis", angles="xy")
         fig.colorbar(q, ax=ax, label="current speed (m/s)")
@@ -105,6 +106,77 @@ def plot_field(
     ax.set_title("Current field and local paths")
     if labels is not None:
         ax.legend(loc="best")
+    return _finish(fig, save)
+
+
+def _draw_land(ax, field, extent, t: float, cells: int = 240) -> None:
+    """Where the field has no water (land in the data, an obstacle, the seabed) or no data, in a
+    light sand colour, from the field's own sample() on a fine grid (zones are outlined after)."""
+    if not field.has_gaps:
+        return
+    x0, x1, y0, y1 = extent
+    xs, ys = np.linspace(x0, x1, cells), np.linspace(y0, y1, cells)
+    gx, gy = np.meshgrid(xs, ys)
+    dry = ~np.isfinite(field.sample(np.column_stack([gx.ravel(), gy.ravel()]), t=t)[:, 0]).reshape(gx.shape)
+    if dry.any():
+        from matplotlib.colors import ListedColormap
+
+        ax.pcolormesh(xs, ys, np.where(dry, 1.0, np.nan), cmap=ListedColormap(["#e8dcc0"]), shading="auto",
+                      zorder=0.5, rasterized=True)
+
+
+def plot_seabed_profiles(
+    paths: Iterable[Any],
+    seabed: Any,
+    *,
+    min_altitude: Optional[float] = None,
+    labels: Optional[Sequence[str]] = None,
+    ax: Any = None,
+    save: Optional[str] = None,
+):
+    """Each leg's depth along its track (km flown) over the seabed beneath it: the vehicle's depth,
+    the seabed's, and the seabed less the minimum altitude (the deepest the vehicle may be there).
+
+    paths: LocalPaths or (m, 3) arrays (x, y, depth). seabed: a Bathymetry, an Obstacles or an
+    ObstructedField carrying one. min_altitude: by default the Obstacles' own.
+    """
+    obstacles = seabed.obstacles if isinstance(seabed, _core.ObstructedField) else seabed
+    if isinstance(obstacles, _core.Obstacles):
+        if min_altitude is None:
+            min_altitude = obstacles.min_altitude
+        seabed = obstacles.bathymetry
+    if not isinstance(seabed, _core.Bathymetry):
+        raise ValueError("seabed: needs a Bathymetry, or Obstacles / an ObstructedField that carry one")
+    min_altitude = 0.0 if min_altitude is None else float(min_altitude)
+    tracks = [_points(p, f"paths[{i}]") for i, p in enumerate(paths)]
+    if any(p.shape[1] < 3 for p in tracks):
+        raise ValueError("paths: need (x, y, depth) points for a depth profile")
+    if labels is not None and len(labels) != len(tracks):
+        raise ValueError(f"labels: {len(labels)} given for {len(tracks)} paths")
+    plt = _pyplot()
+    fig = ax.figure if ax is not None else plt.subplots(figsize=(8, 4))[0]
+    ax = ax if ax is not None else fig.axes[0]
+    offset, beds = 0.0, []
+    for i, p in enumerate(tracks):
+        s = offset + np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(p[:, :2], axis=0).T))]) / 1e3
+        bed = seabed.depth(p[:, :2])
+        beds.append((s, bed))
+        label = labels[i] if labels is not None else f"leg {i + 1}"
+        line = ax.plot(s, p[:, 2], lw=2, label=label)[0]
+        if min_altitude > 0.0:
+            ax.plot(s, bed - min_altitude, ":", color=line.get_color(), lw=1)
+        offset = s[-1]
+    finite = [b[np.isfinite(b)] for _, b in beds]
+    bottom = 1.05 * max((float(b.max()) for b in finite if b.size), default=1.0) + 1.0
+    for s, bed in beds:
+        ax.fill_between(s, bed, bottom, color="#c9b48a", lw=0, zorder=0)
+        ax.plot(s, bed, color="#8a6d3b", lw=1)
+    ax.set_ylim(bottom, min(0.0, ax.get_ylim()[0]))
+    ax.set_xlabel("distance flown (km)")
+    ax.set_ylabel("depth (m)")
+    ax.set_title("Depth along each leg over the seabed" + (f" (dotted: {min_altitude:g} m above it)"
+                                                            if min_altitude > 0.0 else ""))
+    ax.legend(loc="best", fontsize="small")
     return _finish(fig, save)
 
 

@@ -61,6 +61,47 @@ TEST(Obstacles, PointsInsideAStarWithAHoleAgreeWithBruteForce) {
     EXPECT_EQ(o.reason({100.0, -50.0, 5.0}), "");  // in the hole
 }
 
+TEST(Obstacles, RegionsCalledClearHoldNoForbiddenPoint) {
+    // region_clear may say "not sure" (false) but never "clear" for a box that meets a zone:
+    // checked on a dense lattice of points in each box and on the box's edges, against the
+    // brute-force test; the depth range and the seabed are honoured too.
+    const int n = 300;
+    Eigen::MatrixX2d star(n, 2);
+    for (int k = 0; k < n; ++k) {
+        const double a = 2 * kPi * k / n, r = 1000.0 * (1.0 + 0.4 * std::sin(7 * a));
+        star.row(k) << r * std::cos(a), r * std::sin(a);
+    }
+    const std::vector<Eigen::MatrixX2d> rings{star, circle(100.0, -50.0, 300.0, 40)};
+    const Obstacles o({NoGoZone{rings, 0.0, 50.0, "star"}});
+    std::mt19937 rng(2);
+    std::uniform_real_distribution<double> u(-2000.0, 2000.0), w(1.0, 600.0);
+    int clear = 0;
+    for (int k = 0; k < 3000; ++k) {
+        const Eigen::Vector2d lo(u(rng), u(rng)), hi = lo + Eigen::Vector2d(w(rng), w(rng));
+        if (!o.region_clear(lo, hi, 10.0, 20.0)) continue;
+        ++clear;
+        for (int i = 0; i <= 20; ++i)
+            for (int j = 0; j <= 20; ++j) {
+                const double x = lo.x() + (hi.x() - lo.x()) * i / 20.0, y = lo.y() + (hi.y() - lo.y()) * j / 20.0;
+                ASSERT_FALSE(brute_inside(rings, x, y)) << "box " << lo.transpose() << " .. " << hi.transpose();
+            }
+        ASSERT_FALSE(o.segment_blocked({lo.x(), lo.y(), 15.0}, {hi.x(), lo.y(), 15.0}));
+        ASSERT_FALSE(o.segment_blocked({lo.x(), hi.y(), 15.0}, {hi.x(), hi.y(), 15.0}));
+    }
+    EXPECT_GT(clear, 1000);  // and it is not uselessly timid: most boxes away from the star pass
+    // The hole of the star is open water; below the zone's depth range everything is clear.
+    EXPECT_TRUE(o.region_clear({60.0, -90.0}, {140.0, -10.0}, 10.0, 20.0));
+    EXPECT_TRUE(o.region_clear({-500.0, -500.0}, {500.0, 500.0}, 60.0, 80.0));
+    EXPECT_FALSE(o.region_clear({-500.0, -500.0}, {500.0, 500.0}, 40.0, 80.0));
+    // A depth limit, and a seabed (not located by the test: never called clear).
+    const Obstacles deep({}, nullptr, 0.0, 100.0);
+    EXPECT_TRUE(deep.region_clear({0.0, 0.0}, {1.0, 1.0}, 10.0, 90.0));
+    EXPECT_FALSE(deep.region_clear({0.0, 0.0}, {1.0, 1.0}, 10.0, 110.0));
+    const auto seabed = std::make_shared<Bathymetry>(Bathymetry::regular(Eigen::Vector2d(0, 10), Eigen::Vector2d(0, 10),
+                                                                         Eigen::Matrix2d::Constant(500.0)));
+    EXPECT_FALSE(Obstacles({}, seabed, 5.0).region_clear({1.0, 1.0}, {2.0, 2.0}, 10.0, 10.0));
+}
+
 TEST(Obstacles, SegmentsCrossingAThinWallBetweenTheirEndsAreBlocked) {
     Eigen::MatrixX2d wall(4, 2);
     wall << -1.0, -500.0, 1.0, -500.0, 1.0, 500.0, -1.0, 500.0;  // 2 m thick

@@ -66,3 +66,32 @@ def test_field_with_obstacles_draws_the_zones(tmp_path):
     fig = plots.plot_field(field, [leg], extent=(0, 10000, 0, 10000), save=tmp_path / "zones.png")
     ax = fig.axes[0]
     assert len(ax.patches) == 2 and (tmp_path / "zones.png").stat().st_size > 0
+
+
+def test_land_is_drawn_and_the_seabed_profile_follows_each_leg(tmp_path):
+    # A shelf that shoals towards x = 10 km, with land beyond x = 9 km: the map shades the land,
+    # the profile shows the vehicle's depth above the seabed under each leg.
+    x = np.linspace(0.0, 10000.0, 41)
+    y = np.linspace(0.0, 10000.0, 41)
+    depth = np.tile(120.0 - 0.0135 * x, (len(y), 1))  # 120 m at x = 0, -15 m (land) at x = 10 km
+    seabed = ap.Bathymetry(*np.meshgrid(x, y), depth)
+    field = ap.ObstructedField(ap.UniformCurrentField(0.0, 0.1),
+                               ap.Obstacles([], bathymetry=seabed, min_altitude=5.0))
+    legs = [np.array([[1000.0, 2000.0, 20.0], [6000.0, 2500.0, 30.0]]),
+            np.array([[6000.0, 2500.0, 30.0], [2000.0, 8000.0, 10.0]])]
+    fig = plots.plot_field(field, legs, extent=(0, 10000, 0, 10000))
+    shaded = [c for c in fig.axes[0].collections if c.__class__.__name__ == "QuadMesh"]
+    assert len(shaded) == 1  # the land (x > 8.9 km: seabed less 5 m above the 0 m of the map's depth)
+    fig = plots.plot_seabed_profiles(legs, field, save=tmp_path / "profile.png")
+    ax = fig.axes[0]
+    assert (tmp_path / "profile.png").stat().st_size > 0
+    assert ax.get_ylim()[0] > ax.get_ylim()[1]  # depth grows downwards
+    vehicle = [ln for ln in ax.lines if ln.get_linestyle() == "-" and ln.get_label().startswith("leg")]
+    assert [ln.get_label() for ln in vehicle] == ["leg 1", "leg 2"]
+    assert np.allclose(vehicle[0].get_ydata()[[0, -1]], [20.0, 30.0])
+    dotted = [ln for ln in ax.lines if ln.get_linestyle() == ":"]
+    assert len(dotted) == 2  # the seabed less the obstacles' own minimum altitude
+    with pytest.raises(ValueError, match="seabed"):
+        plots.plot_seabed_profiles(legs, ap.UniformCurrentField(0, 0))
+    with pytest.raises(ValueError, match="depth"):
+        plots.plot_seabed_profiles([np.zeros((3, 2))], seabed)
