@@ -104,13 +104,12 @@ Eigen::MatrixX2d expected_edge_times(const OperatingGraph& graph, const Vehicle&
             const int samples = std::max(8, static_cast<int>(std::ceil((b - a).norm() / 100.0)));  // every 100 m
             times(k, 0) = straight_leg_time(a, b, *field, vehicle.speed, 0.0, samples) + delay;
             times(k, 1) = straight_leg_time(b, a, *field, vehicle.speed, 0.0, samples) + delay;
-            // Land or obstacles across the straight line: the time of the way around (a lattice
-            // search), so that the route planner neither uses an edge through land nor takes a
-            // coastal edge for impossible. An edge with no way round stays infinite.
-            if (field->has_gaps()) {
-                if (!std::isfinite(times(k, 0))) times(k, 0) = detour_time(a, b, *field, vehicle.speed) + delay;
-                if (!std::isfinite(times(k, 1))) times(k, 1) = detour_time(b, a, *field, vehicle.speed) + delay;
-            }
+            // Land, obstacles or a current the vehicle cannot beat across the straight line: the
+            // time of the way around (a lattice search), so that the route planner neither uses
+            // an edge through land nor takes a coastal edge or one across a current barrier for
+            // impossible. An edge with no way round stays infinite.
+            if (!std::isfinite(times(k, 0))) times(k, 0) = detour_time(a, b, *field, vehicle.speed) + delay;
+            if (!std::isfinite(times(k, 1))) times(k, 1) = detour_time(b, a, *field, vehicle.speed) + delay;
         }
     }
     return times;
@@ -148,7 +147,7 @@ std::string drop_reason(const OperatingGraph& graph, int from, int to, const Veh
         previous = p;
     }
     return "the current beats the vehicle (speed " + detail::to_text(vehicle.speed) +
-           " m/s) on the straight line" + (field->has_gaps() ? " and on every way round found" : "");
+           " m/s) on the straight line and on every way round found within the lattice's window";
 }
 }  // namespace
 

@@ -1,5 +1,7 @@
 // The route planner: validity on many random graphs, exact optima by brute force, the paper's
 // time_fit cost by hand, determinism, re-planning entry points, round trips and bad input.
+#include <auvplan/kinematics.hpp>
+#include <auvplan/reference_planner.hpp>
 #include <auvplan/route_planner.hpp>
 #include <gtest/gtest.h>
 
@@ -311,4 +313,30 @@ TEST(RoutePlanner, PhysicalEdgeTimesDependOnDirection) {
         EXPECT_NEAR(still(k, 0), d.norm() / Vehicle::paper().speed, 1e-9);
     }
     EXPECT_GT(differ, 0);
+}
+
+TEST(RoutePlanner, AnEdgeAcrossACurrentBarrierTakesTheWayRound) {
+    // Three strong vortices (peak 1.2-2 times the vehicle speed) across the straight line: the
+    // straight leg cannot be flown, the way round can, and the edge gets its time (not inf);
+    // dropped_edges then has nothing to say about it.
+    Eigen::MatrixX2d centers(3, 2);
+    centers << 3596.1, 345.0, 4659.5, -709.6, 6035.1, 368.6;
+    const LambVortexField field(centers, Eigen::Vector3d(572.7, 703.3, 955.0), Eigen::Vector3d(19695.8, 36403.2, -40764.6));
+    Eigen::MatrixX3d nodes(2, 3);
+    nodes << 0.0, 0.0, 10.0, 8272.5, 0.0, 10.0;
+    Eigen::MatrixX2i edges(1, 2);
+    edges << 0, 1;
+    const OperatingGraph g(nodes, edges);
+    const Vehicle v = Vehicle::paper();
+    ASSERT_FALSE(std::isfinite(straight_leg_time(nodes.row(0).transpose(), nodes.row(1).transpose(), field, v.speed, 0.0, 83)));
+    const Eigen::MatrixX2d t = expected_edge_times(g, v, CostModel::Physical, &field);
+    ReferencePlannerOptions fine;
+    fine.grid_cells = 256;
+    fine.stencil_radius = 4;
+    const double forth = plan_reference_path(nodes.row(0).transpose(), nodes.row(1).transpose(), field, v.speed, fine).travel_time;
+    ASSERT_TRUE(std::isfinite(forth));
+    EXPECT_GE(t(0, 0), 0.97 * forth);
+    EXPECT_LE(t(0, 0), 1.10 * forth);
+    EXPECT_TRUE(std::isfinite(t(0, 1)));
+    EXPECT_TRUE(dropped_edges(g, t, v, &field).empty());
 }

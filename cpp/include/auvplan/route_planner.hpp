@@ -34,9 +34,9 @@ double route_time_fit_cost(double route_time, double battery_time);
 
 /// Expected time of every edge in both directions, (m, 2): column 0 is edges(k,0) -> edges(k,1).
 /// paper: l_ij / V + δ_ij; physical: the straight leg's time through the field (t_ij != t_ji,
-/// inf where the current beats the vehicle) + δ_ij; on fields with land or obstacles, an edge whose
-/// straight line is blocked gets the time of the way around (a lattice search), inf when there is
-/// none. delays (m) may be empty (no delay).
+/// inf where the current beats the vehicle) + δ_ij; an edge whose straight line is blocked (land,
+/// obstacles, a current the vehicle cannot beat) gets the time of the way around (a lattice
+/// search), inf when there is none. delays (m) may be empty (no delay).
 Eigen::MatrixX2d expected_edge_times(const OperatingGraph& graph, const Vehicle& vehicle, CostModel model,
                                      const CurrentField* field = nullptr, const Eigen::VectorXd& delays = {});
 
