@@ -3,6 +3,8 @@
 #include "auvplan/detail/random.hpp"
 
 #include <algorithm>
+#include <functional>
+#include <numeric>
 #include <cmath>
 #include <limits>
 #include <queue>
@@ -21,43 +23,66 @@ constexpr std::size_t kNear = 16;
 /// The iterated local search stops after this many kicks without a better route.
 constexpr int kPatience = 120;
 
-/// The k nearest other points (by horizontal distance) of each point, through a uniform grid.
+/// The k nearest other points (by horizontal distance) of each point, nearest first (ties by
+/// index): a 2-d tree split at medians, so any point set works in O(n log n) — collinear survey
+/// lines, duplicated points, huge or tiny extents alike (a grid sized by area does not).
 std::vector<std::vector<int>> nearest(const std::vector<Eigen::Vector2d>& pts, std::size_t k) {
     const std::size_t n = pts.size();
-    Eigen::Vector2d lo = pts[0], hi = pts[0];
-    for (const auto& p : pts) { lo = lo.cwiseMin(p); hi = hi.cwiseMax(p); }
-    const double area = std::max((hi.x() - lo.x()) * (hi.y() - lo.y()), 1e-12);
-    const double cell = std::max(std::sqrt(area * 4.0 / static_cast<double>(n)), 1e-9);  // about 4 per cell
-    const int nx = std::max(1, static_cast<int>((hi.x() - lo.x()) / cell) + 1);
-    const int ny = std::max(1, static_cast<int>((hi.y() - lo.y()) / cell) + 1);
-    std::vector<std::vector<int>> grid(static_cast<std::size_t>(nx * ny));
-    auto cell_of = [&](const Eigen::Vector2d& p) {
-        return std::pair<int, int>{std::min(nx - 1, static_cast<int>((p.x() - lo.x()) / cell)),
-                                   std::min(ny - 1, static_cast<int>((p.y() - lo.y()) / cell))};
-    };
-    for (std::size_t i = 0; i < n; ++i) {
-        const auto [cx, cy] = cell_of(pts[i]);
-        grid[static_cast<std::size_t>(cy * nx + cx)].push_back(static_cast<int>(i));
-    }
-    std::vector<std::vector<int>> out(n);
-    std::vector<std::pair<double, int>> found;
-    for (std::size_t i = 0; i < n; ++i) {
-        const auto [cx, cy] = cell_of(pts[i]);
-        found.clear();
-        for (int ring = 0;; ++ring) {
-            for (int y = cy - ring; y <= cy + ring; ++y)
-                for (int x = cx - ring; x <= cx + ring; ++x) {
-                    if (x < 0 || y < 0 || x >= nx || y >= ny) continue;
-                    if (std::max(std::abs(x - cx), std::abs(y - cy)) != ring) continue;  // the ring only
-                    for (int j : grid[static_cast<std::size_t>(y * nx + x)])
-                        if (static_cast<std::size_t>(j) != i) found.push_back({(pts[static_cast<std::size_t>(j)] - pts[i]).squaredNorm(), j});
-                }
-            // Everything within ring * cell has been seen.
-            std::sort(found.begin(), found.end());
-            const bool all = ring > std::max(nx, ny);
-            if (all || (found.size() >= k && found[k - 1].first <= (ring * cell) * (ring * cell))) break;
+    std::vector<int> order(n);
+    std::iota(order.begin(), order.end(), 0);
+    // order[lo, hi) is a subtree: its median at mid splits it on the wider axis of its box.
+    std::vector<signed char> axis(n, 0);
+    std::function<void(std::size_t, std::size_t)> build = [&](std::size_t lo, std::size_t hi) {
+        if (hi - lo <= 1) return;
+        Eigen::Vector2d a = pts[static_cast<std::size_t>(order[lo])], b = a;
+        for (std::size_t i = lo; i < hi; ++i) {
+            a = a.cwiseMin(pts[static_cast<std::size_t>(order[i])]);
+            b = b.cwiseMax(pts[static_cast<std::size_t>(order[i])]);
         }
-        for (std::size_t j = 0; j < std::min(k, found.size()); ++j) out[i].push_back(found[j].second);
+        const int ax = (b.x() - a.x()) >= (b.y() - a.y()) ? 0 : 1;
+        const std::size_t mid = lo + (hi - lo) / 2;
+        std::nth_element(order.begin() + static_cast<std::ptrdiff_t>(lo), order.begin() + static_cast<std::ptrdiff_t>(mid),
+                         order.begin() + static_cast<std::ptrdiff_t>(hi), [&](int u, int v) {
+                             const double pu = pts[static_cast<std::size_t>(u)][ax], pv = pts[static_cast<std::size_t>(v)][ax];
+                             return pu < pv || (pu == pv && u < v);
+                         });
+        axis[mid] = static_cast<signed char>(ax);
+        build(lo, mid);
+        build(mid + 1, hi);
+    };
+    build(0, n);
+    std::vector<std::vector<int>> out(n);
+    std::vector<std::pair<double, int>> best;  // a max-heap of the k nearest so far
+    for (std::size_t i = 0; i < n; ++i) {
+        best.clear();
+        const Eigen::Vector2d q = pts[i];
+        std::function<void(std::size_t, std::size_t)> visit = [&](std::size_t lo, std::size_t hi) {
+            if (lo >= hi) return;
+            const std::size_t mid = lo + (hi - lo) / 2;
+            const int j = order[mid];
+            if (static_cast<std::size_t>(j) != i) {
+                const std::pair<double, int> c{(pts[static_cast<std::size_t>(j)] - q).squaredNorm(), j};
+                if (best.size() < k) {
+                    best.push_back(c);
+                    std::push_heap(best.begin(), best.end());
+                } else if (c < best.front()) {
+                    std::pop_heap(best.begin(), best.end());
+                    best.back() = c;
+                    std::push_heap(best.begin(), best.end());
+                }
+            }
+            if (hi - lo == 1) return;
+            const int ax = axis[mid];
+            const double d = q[ax] - pts[static_cast<std::size_t>(j)][ax];
+            const auto near = d < 0.0 ? std::pair{lo, mid} : std::pair{mid + 1, hi};
+            const auto far = d < 0.0 ? std::pair{mid + 1, hi} : std::pair{lo, mid};
+            visit(near.first, near.second);
+            // The far side can hold a nearer point (or an equal one with a smaller index).
+            if (best.size() < k || d * d <= best.front().first) visit(far.first, far.second);
+        };
+        visit(0, n);
+        std::sort(best.begin(), best.end());
+        for (const auto& c : best) out[i].push_back(c.second);
     }
     return out;
 }
