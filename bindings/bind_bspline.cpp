@@ -24,7 +24,7 @@ void bind_bspline(py::module_& m) {
     py::class_<BSpline>(m, "BSpline", "Clamped 3D B-spline C(u), u in [0, 1]; ends exactly at the end control points")
         .def(py::init([](py::object control_points, py::object degree) {
                  const Eigen::MatrixXd c = to_matrix(control_points, "control_points", 3);
-                 return BSpline(c, static_cast<int>(to_long(degree, "degree")));
+                 return BSpline(c, to_int(degree, "degree"));
              }),
              py::arg("control_points"), py::arg("degree") = 3)
         .def_property_readonly("degree", &BSpline::degree)
@@ -34,14 +34,14 @@ void bind_bspline(py::module_& m) {
              py::arg("u"), "C(u): (3,) for a scalar u, (m,3) for an array")
         .def("derivative",
              [](const BSpline& s, py::object u, py::object order) {
-                 const int k = static_cast<int>(to_long(order, "order"));
+                 const int k = to_int(order, "order");
                  return at_parameters(u, [&](double x) { return s.derivative(x, k); });
              },
              py::arg("u"), py::arg("order") = 1)
-        .def("sample", [](const BSpline& s, py::object m_) { return to_numpy(s.sample(static_cast<int>(to_long(m_, "m")))); },
+        .def("sample", [](const BSpline& s, py::object m_) { return to_numpy(s.sample(to_int(m_, "m"))); },
              py::arg("m"), "m points at evenly spaced parameters")
         .def("sample_arc_length",
-             [](const BSpline& s, py::object m_) { return to_numpy(s.sample_arc_length(static_cast<int>(to_long(m_, "m")))); },
+             [](const BSpline& s, py::object m_) { return to_numpy(s.sample_arc_length(to_int(m_, "m"))); },
              py::arg("m"), "m points evenly spaced in arc length")
         .def("length", [](const BSpline& s, py::object u) { return s.length(to_double(u, "u")); }, py::arg("u") = 1.0,
              "Arc length from 0 to u");

@@ -122,7 +122,7 @@ void bind_current(py::module_& m) {
             [](py::object n_vortices, py::object extent, py::object seed, py::object radius_range,
                py::object peak_speed_ratio, py::object vehicle_speed) {
                 LambVortexOptions o;
-                o.n_vortices = static_cast<int>(to_long(n_vortices, "n_vortices"));
+                o.n_vortices = to_int(n_vortices, "n_vortices");
                 const Eigen::VectorXd e = to_vector(extent, "extent", 2);
                 o.extent_x = e(0);
                 o.extent_y = e(1);

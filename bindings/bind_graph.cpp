@@ -20,9 +20,7 @@ py::array_t<int> index_pairs_to_numpy(const Eigen::MatrixX2i& e) {
 }
 
 int node_of(py::handle obj, const std::string& name) {
-    const long v = to_long(obj, name);
-    if (v < -2147483647L || v > 2147483647L) bad(name, obj, "node index out of range");
-    return static_cast<int>(v);
+    return to_int(obj, name);
 }
 
 /// edge_times: (m,) symmetric, (m,2) per direction, or a callable (from, to) -> seconds.
@@ -65,7 +63,7 @@ void bind_graph(py::module_& m) {
             "random",
             [](py::object n_nodes, py::object extent, py::object seed, py::object k_nearest) {
                 RandomGraphOptions o;
-                o.n_nodes = static_cast<int>(to_long(n_nodes, "n_nodes"));
+                o.n_nodes = to_int(n_nodes, "n_nodes");
                 const Eigen::VectorXd e = to_vector(extent, "extent", 3);
                 o.extent_x = e(0);
                 o.extent_y = e(1);
@@ -73,7 +71,7 @@ void bind_graph(py::module_& m) {
                 const long s = to_long(seed, "seed");
                 if (s < 0) bad("seed", seed, "must be non-negative");
                 o.seed = static_cast<std::uint64_t>(s);
-                o.k_nearest = static_cast<int>(to_long(k_nearest, "k_nearest"));
+                o.k_nearest = to_int(k_nearest, "k_nearest");
                 return std::make_shared<OperatingGraph>(OperatingGraph::random(o));
             },
             py::arg("n_nodes") = d.n_nodes,

@@ -85,7 +85,7 @@ void bind_kinematics(py::module_& m) {
            py::object samples) {
             const Eigen::Vector3d pa = to_vector(a, "a", 3), pb = to_vector(b, "b", 3);
             const double v = to_double(speed, "speed"), t0 = to_double(start_time, "start_time");
-            const int n = static_cast<int>(to_long(samples, "samples"));
+            const int n = to_int(samples, "samples");
             if (!(v > 0.0)) bad("speed", speed, "must be positive");
             py::gil_scoped_release release;
             return straight_leg_time(pa, pb, field, v, t0, n);

@@ -59,9 +59,9 @@ void bind_local_planner(py::module_& m) {
              }, py::arg("x"))
         .def("path",
              [](const LocalPathProblem& p, py::object x, py::object m) {
-                 const long samples = to_long(m, "m");
+                 const int samples = to_int(m, "m");
                  if (samples < 2) bad("m", m, "must be at least 2");
-                 return to_numpy(p.path(to_vector(x, "x", p.dimension()), static_cast<int>(samples)));
+                 return to_numpy(p.path(to_vector(x, "x", p.dimension()), samples));
              }, py::arg("x"), py::arg("m") = 201, "The path of x at m points evenly spaced in arc length")
         .def("straight", [](const LocalPathProblem& p) { return to_numpy_vector(p.straight()); })
         .def("fit", [](const LocalPathProblem& p, py::object poly) {

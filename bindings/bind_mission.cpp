@@ -68,7 +68,7 @@ void bind_mission(py::module_& m) {
         .def(py::init([](const OperatingGraph& graph, const CurrentField& field, const Vehicle& vehicle,
                          py::object battery_time, py::object start, py::object target, const MissionOptions& options) {
                  const double battery = to_double(battery_time, "battery_time");
-                 const int s = static_cast<int>(to_long(start, "start")), t = static_cast<int>(to_long(target, "target"));
+                 const int s = to_int(start, "start"), t = to_int(target, "target");
                  py::gil_scoped_release release;
                  return std::make_unique<MissionSupervisor>(graph, field, vehicle, battery, s, t, options);
              }),

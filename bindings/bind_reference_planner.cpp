@@ -38,12 +38,12 @@ void bind_reference_planner(py::module_& m) {
             const Eigen::Vector3d a = to_vector(start, "start", 3), b = to_vector(goal, "goal", 3);
             const double v = to_double(speed, "speed");
             ReferencePlannerOptions o;
-            o.grid_cells = static_cast<int>(to_long(grid_cells, "grid_cells"));
-            o.stencil_radius = static_cast<int>(to_long(stencil_radius, "stencil_radius"));
+            o.grid_cells = to_int(grid_cells, "grid_cells");
+            o.stencil_radius = to_int(stencil_radius, "stencil_radius");
             o.window_margin = to_double(window_margin, "window_margin");
             o.start_time = to_double(start_time, "start_time");
-            o.samples_per_move = static_cast<int>(to_long(samples_per_move, "samples_per_move"));
-            o.relax_sweeps = static_cast<int>(to_long(relax_sweeps, "relax_sweeps"));
+            o.samples_per_move = to_int(samples_per_move, "samples_per_move");
+            o.relax_sweeps = to_int(relax_sweeps, "relax_sweeps");
             o.clearance = to_double(clearance, "clearance");
             py::gil_scoped_release release;
             return plan_reference_path(a, b, field, v, o);

@@ -13,7 +13,7 @@ namespace {
 std::vector<int> to_nodes(py::handle obj, const std::string& name) {
     std::vector<int> out;
     if (obj.is_none()) return out;
-    for (py::handle item : py::iter(obj)) out.push_back(static_cast<int>(to_long(item, name)));
+    for (py::handle item : py::iter(obj)) out.push_back(to_int(item, name));
     return out;
 }
 }  // namespace

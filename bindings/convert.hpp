@@ -5,6 +5,7 @@
 #include <pybind11/pybind11.h>
 
 #include <Eigen/Core>
+#include <limits>
 #include <map>
 #include <string>
 #include <vector>
@@ -46,6 +47,15 @@ inline long to_long(py::handle obj, const std::string& name) {
     } catch (const py::cast_error&) {
         bad(name, obj, "must be an integer in range");
     }
+}
+
+/// An integer that fits the C++ int the library takes (no silent wrap-around at 2^31).
+inline int to_int(py::handle obj, const std::string& name) {
+    const long v = to_long(obj, name);
+    if (v < std::numeric_limits<int>::min() || v > std::numeric_limits<int>::max())
+        bad(name, obj, "must be an integer in [" + std::to_string(std::numeric_limits<int>::min()) + ", " +
+                           std::to_string(std::numeric_limits<int>::max()) + "]");
+    return static_cast<int>(v);
 }
 
 /// A float64 array of the given number of dimensions.

@@ -137,6 +137,13 @@ CASES = [
      lambda t: ap.currents.from_dataset(_cftime(t), time_origin="1990-02-30"), "time_origin"),
     ("M52", "an unknown currents_out_of_domain in a scenario",
      lambda t: _toml(t, '[scenario]\ncurrents_out_of_domain = "wrap"\n'), "currents_out_of_domain"),
+    ("M53", "a node count past the C++ int (no wrap-around)", lambda t: ap.OperatingGraph.random(2**32 + 5),
+     r"n_nodes = 4294967301: must be an integer in \[-2147483648, 2147483647\]"),
+    ("M54", "a route node past the C++ int",
+     lambda t: ap.check_route(_graph(), [2**32, 9], 0, 9, 1e6, V), r"nodes = 4294967296: must be an integer in"),
+    ("M55", "a mission start past the C++ int",
+     lambda t: ap.MissionSupervisor(_graph(), ap.UniformCurrentField(0, 0), V, 7200.0, 2**32, 9),
+     r"start = 4294967296: must be an integer in"),
 ]
 
 
