@@ -38,6 +38,11 @@ Result FireflyOptimizer::solve(const Problem& problem) const {
     if (o.initial_population.rows() > 0 && o.initial_population.cols() != d)
         detail::fail_argument("initial_population.shape[1]", o.initial_population.cols(),
                               "must equal the dimension (" + std::to_string(d) + ")");
+    for (Eigen::Index r = 0; r < o.initial_population.rows(); ++r)
+        for (Eigen::Index c = 0; c < d; ++c)
+            if (!std::isfinite(o.initial_population(r, c)))
+                detail::fail_argument("initial_population[" + std::to_string(r) + "][" + std::to_string(c) + "]",
+                                      o.initial_population(r, c), "must be finite");
     const auto clock_start = std::chrono::steady_clock::now();
     auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - clock_start).count(); };
 

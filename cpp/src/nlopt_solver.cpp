@@ -124,6 +124,9 @@ Result NloptOptimizer::solve(const Problem& problem) const {
         if (o.initial_point.size() != d)
             detail::fail_argument("initial_point.size", o.initial_point.size(),
                                   "must equal the dimension (" + std::to_string(d) + ")");
+        for (int k = 0; k < d; ++k)
+            if (!std::isfinite(o.initial_point(k)))
+                detail::fail_argument("initial_point[" + std::to_string(k) + "]", o.initial_point(k), "must be finite");
         x = o.initial_point.cwiseMax(lb).cwiseMin(ub);
     } else {
         detail::Rng rng(o.seed);

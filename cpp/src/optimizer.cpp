@@ -16,10 +16,11 @@ void validate_problem(const Problem& problem) {
     if (lb.size() != d || ub.size() != d)
         detail::fail_argument("bounds.shape[0]", lb.size(), "must equal the dimension (" + std::to_string(d) + ")");
     for (int i = 0; i < d; ++i) {
-        if (!std::isfinite(lb(i)) || !std::isfinite(ub(i)) || !(lb(i) < ub(i)))
+        // The width too: the solvers scale by it (+-1.7e308 has an infinite one).
+        if (!std::isfinite(lb(i)) || !std::isfinite(ub(i)) || !(lb(i) < ub(i)) || !std::isfinite(ub(i) - lb(i)))
             detail::fail_argument("bounds[" + std::to_string(i) + "]",
                                   "(" + detail::to_text(lb(i)) + ", " + detail::to_text(ub(i)) + ")",
-                                  "needs finite lower < upper");
+                                  "needs finite lower < upper, with a finite width upper - lower");
     }
 }
 

@@ -144,6 +144,11 @@ CASES = [
     ("M55", "a mission start past the C++ int",
      lambda t: ap.MissionSupervisor(_graph(), ap.UniformCurrentField(0, 0), V, 7200.0, 2**32, 9),
      r"start = 4294967296: must be an integer in"),
+    ("M56", "bounds whose width overflows (+-1.7e308)",
+     lambda t: ap.minimize(lambda x: float(x @ x), [[-1.7e308, 1.7e308]] * 2), "with a finite width upper - lower"),
+    ("M57", "a NaN initial point",
+     lambda t: ap.minimize(lambda x: float(x @ x), [[-1, 1]] * 2, solver="nlopt:LN_BOBYQA",
+                           initial_point=[float("nan")] * 2), r"initial_point\[0\] = nan: must be finite"),
 ]
 
 
