@@ -24,6 +24,22 @@ def _pyproj():
     return pyproj
 
 
+def centre(lon, lat) -> Tuple[float, float]:
+    """(lat, lon) of the middle of a set of points: the box centre of the latitudes, and of the
+    longitudes unwrapped about their circular mean, so that points across the date line (179.9 and
+    -179.9) or in 0..360 degrees near Greenwich (359.9 and 0.1) are centred where they are, not
+    half a world away. Longitude in [-180, 180)."""
+    lon, lat = np.asarray(lon, float).ravel(), np.asarray(lat, float).ravel()
+    lon, lat = lon[np.isfinite(lon)], lat[np.isfinite(lat)]
+    if lon.size == 0 or lat.size == 0:
+        raise ValueError("no finite longitude and latitude to centre a frame on")
+    a = np.radians(lon)
+    ref = math.degrees(math.atan2(float(np.mean(np.sin(a))), float(np.mean(np.cos(a)))))
+    unwrapped = (lon - ref + 180.0) % 360.0 - 180.0 + ref
+    mid = 0.5 * (float(unwrapped.min()) + float(unwrapped.max()))
+    return 0.5 * (float(lat.min()) + float(lat.max())), (mid + 180.0) % 360.0 - 180.0
+
+
 class LocalFrame:
     """x east, y north (m) about the origin (lat, lon in degrees, WGS84)."""
 

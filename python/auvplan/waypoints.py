@@ -23,7 +23,7 @@ import numpy as np
 
 from . import _core
 from ._geojson import feature_collection
-from .frame import LocalFrame
+from .frame import LocalFrame, centre
 
 
 @dataclasses.dataclass
@@ -107,7 +107,7 @@ def _frame(origin: Optional[Tuple[float, float]], lon: np.ndarray, lat: np.ndarr
         if not isinstance(origin, (tuple, list)) or len(origin) != 2:
             raise ValueError(f"origin = {origin!r}: must be (lat, lon) in degrees")
         return LocalFrame(float(origin[0]), float(origin[1]))
-    return LocalFrame(0.5 * (lat.min() + lat.max()), 0.5 * (lon.min() + lon.max()))
+    return LocalFrame(*centre(lon, lat))
 
 
 def _numbers(values: List[Any], label: str, source: str) -> np.ndarray:

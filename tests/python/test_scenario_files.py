@@ -2,6 +2,7 @@
 
 import json
 
+import numpy as np
 import pytest
 
 pytest.importorskip("xarray")
@@ -84,3 +85,15 @@ def test_a_currents_file_excludes_the_vortex_forecast_error(scenario_dir):
         ap.Scenario.from_toml('[scenario]\ncurrents = "x.nc"\nforecast_error = 0.1\n')
     with pytest.raises(ValueError, match="waypoints"):
         ap.Scenario.from_toml('[scenario]\nstart = "A"\n')
+
+
+@pytest.mark.parametrize("lons", [(179.9, -179.9), (359.9, 0.1), (179.9, 180.1)])
+def test_waypoints_across_the_date_line_or_greenwich_are_where_they_are(tmp_path, lons):
+    # 0.2 degrees of longitude at the equator: 22.26 km, not half a world.
+    p = tmp_path / "w.csv"
+    p.write_text(f"name,lat,lon,depth\nA,0.0,{lons[0]},5\nB,0.0,{lons[1]},5\n")
+    w = ap.waypoints.from_csv(p, k_nearest=1)
+    xy = w.graph.positions[:, :2]
+    assert np.linalg.norm(xy[1] - xy[0]) == pytest.approx(22263.9, rel=1e-3)
+    assert abs(w.frame.lon) < 0.2 or abs(abs(w.frame.lon) - 180.0) < 0.2
+    assert ap.frame.centre([179.9, -179.9], [0.0, 0.0])[1] == pytest.approx(-180.0, abs=1e-9)

@@ -9,7 +9,7 @@ from typing import Optional, Tuple
 
 import numpy as np
 
-from ..frame import LocalFrame
+from ..frame import LocalFrame, centre
 from ._names import classify
 
 
@@ -90,9 +90,8 @@ def projected_to_lonlat(crs, x: np.ndarray, y: np.ndarray) -> Tuple[np.ndarray, 
 
 
 def frame_for(origin, lon: np.ndarray, lat: np.ndarray) -> LocalFrame:
-    if origin is None:  # the data's centre (LocalFrame takes 0..360 longitudes too)
-        return LocalFrame(0.5 * (float(np.nanmin(lat)) + float(np.nanmax(lat))),
-                          0.5 * (float(np.nanmin(lon)) + float(np.nanmax(lon))))
+    if origin is None:  # the data's centre, across the date line or Greenwich alike
+        return LocalFrame(*centre(lon, lat))
     if not isinstance(origin, (tuple, list, np.ndarray)) or len(origin) != 2:
         raise ValueError(f"origin = {origin!r}: must be (lat, lon) in degrees")
     return LocalFrame(float(origin[0]), float(origin[1]))
