@@ -50,7 +50,7 @@ def _parser() -> argparse.ArgumentParser:
 
 
 def _batch(args: argparse.Namespace) -> int:
-    from .experiment import batch
+    from .experiment import BatchInterrupted, batch
     from .scenario import Scenario
 
     try:
@@ -60,6 +60,9 @@ def _batch(args: argparse.Namespace) -> int:
     except ValueError as e:
         print(f"auvplan batch: {e}", file=sys.stderr)
         return 2
+    except BatchInterrupted as e:
+        print(f"auvplan batch: {e}", file=sys.stderr)
+        return 130
     print(f"{data['completed']}/{len(data['missions'])} missions completed; results in {args.out}")
     return 0
 
@@ -84,6 +87,7 @@ def _reproduce(args: argparse.Namespace) -> int:
 
 def _mission(args: argparse.Namespace) -> int:
     from . import export
+    from ._files import write_atomic
     from .report import legs_table, report_to_dict
     from .scenario import Scenario, run_mission
 
@@ -109,7 +113,7 @@ def _mission(args: argparse.Namespace) -> int:
     data = report_to_dict(report)
     if target is not None:
         args.out.mkdir(parents=True, exist_ok=True)
-        target.write_text(json.dumps(data, indent=2) + "\n")
+        write_atomic(target, json.dumps(data, indent=2) + "\n")
         export.legs_to_csv(report, path=args.out / "legs.csv", overwrite=True)
         written = [target, args.out / "legs.csv"]
         if frame is not None:  # geographic data: the mission for GIS tools too

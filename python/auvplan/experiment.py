@@ -9,14 +9,19 @@ fig2_paths.png (legs over the current), fig3_convergence.png (one leg's search),
 
 from __future__ import annotations
 
+import contextlib
 import csv
+import hashlib
+import io
 import json
+import os
 from pathlib import Path
 from typing import Any, Dict, List, Optional
 
 import numpy as np
 
 from . import __version__, _core
+from ._files import write_atomic
 from .local_path import plan_local_path
 from .report import report_to_dict
 from .scenario import Scenario, run_mission
@@ -144,13 +149,14 @@ def reproduce(out: Path, missions: int = 25, seed: int = 0, progress: bool = Tru
     out.mkdir(parents=True, exist_ok=True)
     results = fly(missions, seed, progress, **options)
     data = summary(results, seed)
-    (out / "summary.json").write_text(json.dumps(data, indent=2) + "\n")
-    with (out / "missions.csv").open("w", newline="") as f:
-        w = csv.writer(f)
-        w.writerow(SUMMARY_KEYS)
-        for row in data["missions"]:
-            w.writerow([" ".join(map(str, row[key])) if key == "visited" else row[key] for key in SUMMARY_KEYS])
-    (out / "reports.json").write_text(json.dumps([report_to_dict(r) for _, r in results]) + "\n")
+    write_atomic(out / "summary.json", json.dumps(data, indent=2) + "\n")
+    table = io.StringIO()
+    w = csv.writer(table)
+    w.writerow(SUMMARY_KEYS)
+    for row in data["missions"]:
+        w.writerow([" ".join(map(str, row[key])) if key == "visited" else row[key] for key in SUMMARY_KEYS])
+    write_atomic(out / "missions.csv", table.getvalue())
+    write_atomic(out / "reports.json", json.dumps([report_to_dict(r) for _, r in results]) + "\n")
     names = _figures(results, out) if figures else []
     rows = data["missions"]
     lines = [
@@ -174,7 +180,7 @@ def reproduce(out: Path, missions: int = 25, seed: int = 0, progress: bool = Tru
     lines += [f"| {r['seed']} | {r['status']} | {len(set(r['visited']))} | {r['reroutes']} | {r['route_time']:.0f} | "
               f"{r['remaining_time']:.0f} |" for r in rows]
     lines += [""] + [f"![{n}]({n})" for n in names] + [""]
-    (out / "report.md").write_text("\n".join(lines))
+    write_atomic(out / "report.md", "\n".join(lines))
     return data
 
 
@@ -186,6 +192,23 @@ def check_output_folder(out: Optional[Path], force: bool) -> Optional[str]:
 
 
 # -- batches -----------------------------------------------------------------------------------
+
+def _die_with_parent() -> None:
+    """Worker start-up: on Linux, the kernel kills the worker when its parent dies (kill -9 of the
+    batch included), so no worker lives on; Ctrl-C is the parent's to handle."""
+    import signal
+
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    try:
+        import ctypes
+
+        libc = ctypes.CDLL("libc.so.6", use_errno=True)
+        libc.prctl(1, signal.SIGKILL)  # PR_SET_PDEATHSIG
+        if os.getppid() == 1:  # the parent died before prctl: go now
+            os._exit(1)
+    except (OSError, AttributeError):  # not Linux: the pool's own shutdown still ends the workers
+        pass
+
 
 def _one_mission(scenario_toml: str, k: int) -> Dict[str, Any]:
     """Mission k of a batch: the scenario with seed + k, planner seed the same. Runs in a worker."""
@@ -200,26 +223,100 @@ def _one_mission(scenario_toml: str, k: int) -> Dict[str, Any]:
     return {"mission": k, **row, "report": data}
 
 
-def _finished(log: Path) -> Dict[int, Dict[str, Any]]:
-    """Missions already in the log; a line cut short by a kill is ignored (and flown again)."""
+def _read_log(log: Path) -> tuple:
+    """(missions already in the log, whether the log needs tidying): a line cut short by a kill is
+    ignored (its mission is flown again), and so is a mission recorded twice after the first."""
     done: Dict[int, Dict[str, Any]] = {}
     if not log.exists():
-        return done
-    for line in log.read_text().splitlines():
+        return done, False
+    text = log.read_text()
+    untidy = bool(text) and not text.endswith("\n")
+    for line in text.splitlines():
         try:
             entry = json.loads(line)
         except json.JSONDecodeError:
+            untidy = True
             continue
         if isinstance(entry, dict) and isinstance(entry.get("mission"), int):
-            done[entry["mission"]] = entry
-    return done
+            untidy = untidy or entry["mission"] in done
+            done.setdefault(entry["mission"], entry)
+        else:
+            untidy = True
+    return done, untidy
+
+
+def _finished(log: Path) -> Dict[int, Dict[str, Any]]:
+    """Missions already in the log (see _read_log)."""
+    return _read_log(log)[0]
+
+
+class BatchInterrupted(Exception):
+    """A batch stopped by Ctrl-C (SIGINT) or SIGTERM: every finished mission is in the log."""
+
+    def __init__(self, out: Path, recorded: int, missions: int):
+        super().__init__(f"interrupted: {recorded} of {missions} missions are recorded in {out / 'missions.jsonl'}; "
+                         "run the same command again to fly the rest")
+        self.out, self.recorded, self.missions = out, recorded, missions
+
+
+@contextlib.contextmanager
+def _locked(out: Path):
+    """Holds out/.batch.lock for the batch: a second batch into the same folder is refused."""
+    import fcntl
+
+    with open(out / ".batch.lock", "a+") as f:
+        try:
+            fcntl.flock(f.fileno(), fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except BlockingIOError:
+            f.seek(0)
+            holder = f.read().strip() or "another process"
+            raise ValueError(f"out = {str(out)!r}: another batch ({holder}) is writing there; wait for it or "
+                             "choose another --out") from None
+        f.seek(0)
+        f.truncate()
+        f.write(f"pid {os.getpid()}\n")
+        f.flush()
+        try:
+            yield
+        finally:
+            fcntl.flock(f.fileno(), fcntl.LOCK_UN)
+
+
+def _manifest(scenario: Scenario) -> Dict[str, Any]:
+    """What a batch is: its scenario (and so its seeds, seed + k for mission k) and the version."""
+    text = scenario.to_toml()
+    return {"auvplan": __version__, "scenario_sha256": hashlib.sha256(text.encode()).hexdigest(),
+            "first_seed": scenario.seed, "scenario": text}
+
+
+def _check_manifest(out: Path, log: Path, want: Dict[str, Any]) -> None:
+    path = out / "batch.json"
+    if not path.exists():
+        if log.exists() and log.stat().st_size > 0:
+            raise ValueError(f"out = {str(out)!r}: holds missions.jsonl but no batch.json saying which scenario they "
+                             "fly; they cannot be resumed safely: choose another --out")
+        write_atomic(path, json.dumps(want, indent=2) + "\n")
+        return
+    try:
+        have = json.loads(path.read_text())
+    except (OSError, json.JSONDecodeError) as e:
+        raise ValueError(f"out = {str(out)!r}: its batch.json cannot be read ({e}); choose another --out") from None
+    if not isinstance(have, dict) or have.get("scenario_sha256") != want["scenario_sha256"]:
+        raise ValueError(f"out = {str(out)!r}: holds a batch of another scenario (see its batch.json); resuming it "
+                         "with this one would mix their missions: choose another --out")
+    if have.get("auvplan") != want["auvplan"]:
+        raise ValueError(f"out = {str(out)!r}: its missions were flown by auvplan {have.get('auvplan')}, this is "
+                         f"{want['auvplan']}; resuming would mix their results: choose another --out")
 
 
 def batch(scenario: Scenario, missions: int, out: Path, workers: int = 1, scheduler: Optional[str] = None,
           progress: bool = True) -> Dict[str, Any]:
     """Fly missions 0 .. missions - 1 of `scenario` (seed + k each) in parallel processes, or on the Dask
-    cluster at `scheduler`; each result is appended to out/missions.jsonl as it finishes, so a batch that
-    was killed resumes where it stopped, with no mission lost or counted twice. Writes out/summary.json."""
+    cluster at `scheduler`; each result is appended to out/missions.jsonl (flushed to the disk) as it
+    finishes, so a batch that was killed resumes where it stopped, with no mission lost or counted
+    twice. out/batch.json records what the batch is (scenario, seeds, version): resuming with anything
+    else is refused, and a lock keeps a second batch out of the folder. Ctrl-C (or SIGTERM) stops it
+    cleanly: BatchInterrupted, every finished mission recorded. Writes out/summary.json."""
     if isinstance(missions, bool) or not isinstance(missions, int) or missions < 1:
         raise ValueError(f"missions = {missions!r}: must be a positive integer")
     if isinstance(workers, bool) or not isinstance(workers, int) or workers < 1:
@@ -228,45 +325,108 @@ def batch(scenario: Scenario, missions: int, out: Path, workers: int = 1, schedu
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     log = out / "missions.jsonl"
-    done = _finished(log)
-    # Rewrite the log without a torn last line before appending to it.
-    log.write_text("".join(json.dumps(done[k]) + "\n" for k in sorted(done)))
-    todo = [k for k in range(missions) if k not in done]
+    with _locked(out):
+        _check_manifest(out, log, _manifest(scenario))
+        done, untidy = _read_log(log)
+        if untidy:  # a torn last line or a repeat: a tidy copy replaces the log in one rename
+            write_atomic(log, "".join(json.dumps(done[k]) + "\n" for k in sorted(done)))
+        _fly_batch(scenario, [k for k in range(missions) if k not in done], log, done, workers, scheduler, progress,
+                   out, missions)
+        rows = [{key: done[k][key] for key in SUMMARY_KEYS} for k in sorted(done) if k < missions]
+        completed = [r for r in rows if r["status"] == "completed"]
+        data = {
+            "auvplan": __version__,
+            "policy": scenario.policy,
+            "missions": rows,
+            "completed": len(completed),
+            "mean_remaining_time": float(np.mean([r["remaining_time"] for r in completed])) if completed else None,
+        }
+        write_atomic(out / "summary.json", json.dumps(data, indent=2) + "\n")
+    return data
+
+
+@contextlib.contextmanager
+def _sigterm_as_interrupt():
+    """SIGTERM stops a batch as Ctrl-C does (in the main thread; elsewhere it is left alone)."""
+    import signal
+    import threading
+
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+
+    def interrupt(signum, frame):
+        raise KeyboardInterrupt
+
+    previous = signal.signal(signal.SIGTERM, interrupt)
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGTERM, previous)
+
+
+def _fly_batch(scenario: Scenario, todo: List[int], log: Path, done: Dict[int, Dict[str, Any]], workers: int,
+               scheduler: Optional[str], progress: bool, out: Path, missions: int) -> None:
+    """Fly the missions `todo`, recording each as it finishes. On the first Ctrl-C no new mission
+    starts and those in flight are finished and recorded; a second one abandons them."""
+    import sys
+
     text = scenario.to_toml()
 
     def record(entry: Dict[str, Any]) -> None:
+        if entry["mission"] in done:
+            return
         with log.open("a") as f:
             f.write(json.dumps(entry) + "\n")
             f.flush()
+            os.fsync(f.fileno())
         done[entry["mission"]] = entry
 
-    if todo and scheduler is not None:
-        from distributed import Client, as_completed
+    try:
+        with _sigterm_as_interrupt():
+            if todo and scheduler is not None:
+                from distributed import Client, as_completed
 
-        with Client(scheduler) as client:
-            futures = [client.submit(_one_mission, text, k, pure=False) for k in todo]
-            for future in _progress(as_completed(futures), len(futures), progress):
-                record(future.result())
-    elif todo and workers > 1:
-        import multiprocessing
-        from concurrent.futures import ProcessPoolExecutor, as_completed as completed
+                with Client(scheduler) as client:
+                    futures = [client.submit(_one_mission, text, k, pure=False) for k in todo]
+                    try:
+                        for future in _progress(as_completed(futures), len(futures), progress):
+                            record(future.result())
+                    except KeyboardInterrupt:
+                        client.cancel([f for f in futures if not f.done()])
+                        for f in futures:
+                            if f.status == "finished":
+                                record(f.result())
+                        raise
+            elif todo and workers > 1:
+                import multiprocessing
+                from concurrent.futures import ProcessPoolExecutor, as_completed as completed
 
-        with ProcessPoolExecutor(max_workers=workers, mp_context=multiprocessing.get_context("spawn")) as pool:
-            futures = [pool.submit(_one_mission, text, k) for k in todo]
-            for future in _progress(completed(futures), len(futures), progress):
-                record(future.result())
-    else:
-        for k in _progress(todo, len(todo), progress):
-            record(_one_mission(text, k))
-
-    rows = [{key: done[k][key] for key in SUMMARY_KEYS} for k in sorted(done) if k < missions]
-    completed = [r for r in rows if r["status"] == "completed"]
-    data = {
-        "auvplan": __version__,
-        "policy": scenario.policy,
-        "missions": rows,
-        "completed": len(completed),
-        "mean_remaining_time": float(np.mean([r["remaining_time"] for r in completed])) if completed else None,
-    }
-    (out / "summary.json").write_text(json.dumps(data, indent=2) + "\n")
-    return data
+                pool = ProcessPoolExecutor(max_workers=workers, mp_context=multiprocessing.get_context("spawn"),
+                                           initializer=_die_with_parent)
+                try:
+                    futures = [pool.submit(_one_mission, text, k) for k in todo]
+                    try:
+                        for future in _progress(completed(futures), len(futures), progress):
+                            record(future.result())
+                    except KeyboardInterrupt:
+                        for f in futures:
+                            f.cancel()
+                        flying = [f for f in futures if not f.cancelled() and not f.done()]
+                        print(f"stopping: finishing the {len(flying)} missions in flight (Ctrl-C again to abandon "
+                              "them)", file=sys.stderr, flush=True)
+                        try:
+                            for f in completed([f for f in futures if not f.cancelled()]):
+                                if f.exception() is None:
+                                    record(f.result())
+                        except KeyboardInterrupt:
+                            for process in list(getattr(pool, "_processes", {}).values()):
+                                process.kill()
+                        raise
+                finally:
+                    pool.shutdown(wait=False, cancel_futures=True)
+            else:
+                for k in _progress(todo, len(todo), progress):
+                    record(_one_mission(text, k))
+    except KeyboardInterrupt:
+        raise BatchInterrupted(out, len([k for k in done if k < missions]), missions) from None

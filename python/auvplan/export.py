@@ -17,6 +17,7 @@ from typing import Any, Dict, List, Optional, Sequence, Union
 import numpy as np
 
 from . import _core
+from ._files import write_atomic
 from .frame import LocalFrame
 from .report import _number, report_to_dict
 
@@ -29,7 +30,7 @@ def _write(text: str, path: Optional[PathLike], overwrite: bool) -> None:
     p = Path(path)
     if p.exists() and not overwrite:
         raise ValueError(f"path = {str(path)!r}: exists; pass overwrite=True to replace it")
-    p.write_text(text)
+    write_atomic(p, text)
 
 
 def _need_frame(frame: Any) -> LocalFrame:

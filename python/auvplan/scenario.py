@@ -365,7 +365,10 @@ class Scenario:
         return "\n".join(lines) + "\n"
 
     def save(self, path: Union[str, Path]) -> None:
-        Path(path).write_text(self.to_toml())
+        """Write the scenario as TOML, atomically: a failed write leaves the old file as it was."""
+        from ._files import write_atomic
+
+        write_atomic(Path(path), self.to_toml())
 
     @staticmethod
     def from_toml(text: str) -> "Scenario":

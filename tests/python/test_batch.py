@@ -65,3 +65,117 @@ def test_batch_command_and_bad_input(tmp_path):
         batch(small_scenario(), 0, tmp_path / "x")
     with pytest.raises(ValueError, match="workers"):
         batch(small_scenario(), 1, tmp_path / "x", workers=0)
+
+
+def test_a_batch_folder_holds_one_batch(tmp_path):
+    s = small_scenario()
+    batch(s, 2, tmp_path, progress=False)
+    manifest = json.loads((tmp_path / "batch.json").read_text())
+    assert manifest["first_seed"] == 10 and "n_nodes = 20" in manifest["scenario"]
+    # The same scenario resumes (and extends); another one is refused, nothing mixed.
+    assert len(batch(s, 3, tmp_path, progress=False)["missions"]) == 3
+    other = small_scenario()
+    other.seed = 11
+    with pytest.raises(ValueError, match="another scenario"):
+        batch(other, 3, tmp_path, progress=False)
+    assert sorted(e["mission"] for e in lines(tmp_path / "missions.jsonl")) == [0, 1, 2]
+    # A log with no manifest cannot say what it holds.
+    bare = tmp_path / "bare"
+    bare.mkdir()
+    (bare / "missions.jsonl").write_text((tmp_path / "missions.jsonl").read_text())
+    with pytest.raises(ValueError, match="no batch.json"):
+        batch(s, 3, bare, progress=False)
+
+
+def test_a_second_batch_into_a_busy_folder_is_refused(tmp_path):
+    import fcntl
+
+    s = small_scenario()
+    batch(s, 1, tmp_path, progress=False)
+    with open(tmp_path / ".batch.lock", "a+") as f:  # another batch holds the folder
+        fcntl.flock(f.fileno(), fcntl.LOCK_EX)
+        with pytest.raises(ValueError, match="another batch"):
+            batch(s, 2, tmp_path, progress=False)
+    assert len(batch(s, 2, tmp_path, progress=False)["missions"]) == 2  # free again
+
+
+def _start_batch(tmp_path, workers):
+    import subprocess
+    import sys
+
+    scenario = tmp_path / "s.toml"
+    s = ap.Scenario.paper(3)
+    s.n_nodes = 25
+    s.battery_time = 4000.0
+    s.save(scenario)
+    out = tmp_path / "out"
+    cmd = [sys.executable, "-m", "auvplan", "batch", str(scenario), "--missions", "40", "--workers", str(workers),
+           "--out", str(out), "--no-progress"]
+    return subprocess.Popen(cmd, stderr=subprocess.PIPE, text=True), out
+
+
+def _wait_for_records(out, n):
+    import time
+
+    while not ((out / "missions.jsonl").exists() and len(lines(out / "missions.jsonl")) >= n):
+        time.sleep(0.05)
+
+
+def test_ctrl_c_stops_a_batch_cleanly_with_every_finished_mission_kept(tmp_path):
+    import signal
+
+    proc, out = _start_batch(tmp_path, workers=2)
+    _wait_for_records(out, 2)
+    proc.send_signal(signal.SIGINT)
+    _, err = proc.communicate(timeout=120)
+    assert proc.returncode == 130
+    assert "Traceback" not in err and "run the same command again" in err
+    entries = lines(out / "missions.jsonl")
+    assert len({e["mission"] for e in entries}) == len(entries)  # nothing twice, the log parses
+    assert 2 <= len(entries) < 40
+
+
+def test_workers_die_with_a_killed_batch(tmp_path):
+    import signal
+    import subprocess
+    import time
+    from pathlib import Path
+
+    proc, out = _start_batch(tmp_path, workers=2)
+    _wait_for_records(out, 1)
+    children = [int(p) for p in subprocess.run(["pgrep", "-P", str(proc.pid)], capture_output=True,
+                                                   text=True).stdout.split()]
+    assert children
+
+    def running(pid):
+        try:
+            return Path(f"/proc/{pid}/stat").read_text().split()[2] != "Z"
+        except OSError:
+            return False
+
+    proc.send_signal(signal.SIGKILL)
+    proc.wait(timeout=30)
+    proc.stderr.close()
+    deadline = time.monotonic() + 30
+    while time.monotonic() < deadline and any(running(c) for c in children):
+        time.sleep(0.1)
+    assert not [c for c in children if running(c)]
+    for line in (out / "missions.jsonl").read_text().splitlines()[:-1]:
+        json.loads(line)  # every complete line parses (the last may be torn)
+
+
+def test_saving_a_scenario_that_fails_half_way_leaves_the_old_file(tmp_path, monkeypatch):
+    import os as _os
+
+    path = tmp_path / "s.toml"
+    ap.Scenario.paper(1).save(path)
+    before = path.read_text()
+
+    def broken_replace(src, dst):
+        raise OSError("disk full")
+
+    monkeypatch.setattr(_os, "replace", broken_replace)
+    with pytest.raises(OSError, match="disk full"):
+        ap.Scenario.paper(2).save(path)
+    assert path.read_text() == before
+    assert [p.name for p in tmp_path.iterdir()] == ["s.toml"]  # no temporary left behind
