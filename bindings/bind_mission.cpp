@@ -23,7 +23,9 @@ void bind_mission(py::module_& m) {
         .def_readwrite("early_gain", &MissionOptions::early_gain)
         .def_readwrite("forecast_margin", &MissionOptions::forecast_margin)
         .def_readwrite("learn_forecast_error", &MissionOptions::learn_forecast_error)
-        .def_readwrite("charge_compute_time", &MissionOptions::charge_compute_time);
+        .def_readwrite("charge_compute_time", &MissionOptions::charge_compute_time)
+        .def_readwrite("reroute_tolerance", &MissionOptions::reroute_tolerance,
+                       "paper policy: a leg is late when it took more than t_ij plus this many seconds (default 1)");
 
     py::class_<LegRecord>(m, "LegRecord", "One flown leg")
         .def_readonly("from_node", &LegRecord::from)

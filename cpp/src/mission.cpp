@@ -22,6 +22,7 @@ std::string to_string(MissionStatus status) {
         case MissionStatus::Completed: return "completed";
         case MissionStatus::BatteryExhausted: return "battery_exhausted";
         case MissionStatus::InfeasibleStart: return "infeasible_start";
+        case MissionStatus::InProgress: return "in_progress";
     }
     return "unknown";
 }
@@ -32,6 +33,8 @@ void MissionOptions::validate() const {
     detail::require_non_negative("reserve", reserve);
     detail::require_non_negative("early_gain", early_gain);
     detail::require_non_negative("forecast_margin", forecast_margin);
+    detail::require_non_negative("reroute_tolerance", reroute_tolerance);
+    detail::require_finite("reroute_tolerance", reroute_tolerance);
 }
 
 MissionSupervisor::MissionSupervisor(const OperatingGraph& graph, const CurrentField& planning_field,
@@ -50,6 +53,7 @@ MissionSupervisor::MissionSupervisor(const OperatingGraph& graph, const CurrentF
     detail::require_positive("battery_time", battery_time);
     report_.battery_time = battery_time;
     report_.policy = options_.policy;
+    report_.status = MissionStatus::InProgress;
     report_.visited = {start};
     require_data_times(field_, battery_time, "planning_field");
     edge_times_ = expected_edge_times(graph_, vehicle_, options_.edge_cost_model, &field_);
@@ -198,7 +202,7 @@ void MissionSupervisor::report_leg(double measured_time) {
         flown_measured_ += measured_time;
     }
     if (options_.policy == ReroutePolicy::Paper) {
-        if (measured_time > expected * (1 + 1e-12))
+        if (measured_time > expected + options_.reroute_tolerance)
             replan("the leg " + std::to_string(from) + " -> " + std::to_string(to) + " took " +
                    detail::to_text(measured_time) + " s, expected " + detail::to_text(expected) + " s");
         return;

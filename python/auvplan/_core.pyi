@@ -491,6 +491,7 @@ class MissionOptions:
     forecast_margin: float
     learn_forecast_error: bool
     charge_compute_time: bool
+    reroute_tolerance: float
     def __init__(self) -> None: ...
 
 class LegRecord:

@@ -413,7 +413,7 @@ def run_mission(scenario: Scenario, seed: int = 0, **options: Any) -> "_core.Mis
     """Fly the scenario's mission: plan in the forecast field, fly through the truth.
 
     seed: the planners' seed (and the forecast error's). options: policy ("paper" | "reserve"),
-    reserve, early_gain, charge_compute_time, and the planners' options prefixed route_ or path_
+    reserve, early_gain, reroute_tolerance, charge_compute_time, and the planners' options prefixed route_ or path_
     (route_objective "score_fill" (default) | "score" | "time_fit", route_solver, route_kicks,
     path_solver, path_iterations, ...).
     """

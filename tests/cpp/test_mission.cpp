@@ -65,12 +65,31 @@ TEST(Mission, PaperMissionCompletesWithinTheBattery) {
     EXPECT_LE(r.route_time, 7200.0);
     EXPECT_EQ(r.first_route.front(), 0);
     EXPECT_GT(r.legs.size(), 3u);
-    // Paper policy: a re-route follows exactly the legs that overran.
+    // Paper policy: a re-route follows exactly the legs that overran (by more than the tolerance).
     std::size_t overruns = 0;
     for (const LegRecord& leg : r.legs)
-        if (leg.actual_time > leg.expected_time * (1 + 1e-12) && leg.to != 39) ++overruns;
+        if (leg.actual_time > leg.expected_time + quick().reroute_tolerance && leg.to != 39) ++overruns;
     EXPECT_EQ(r.reroutes.size(), overruns);
     EXPECT_NEAR(r.mission_cost, route_time_fit_cost(r.route_time, 7200.0) + r.compute_time, 1e-9);
+}
+
+TEST(Mission, ARerouteNeedsAnOverrunBeyondTheTolerance) {
+    // 0.00001 s over a leg's expected time changes no plan; 5 s over does re-plan; a report
+    // between legs says the mission is in progress.
+    const Scenario s;
+    for (double over : {1e-5, 5.0}) {
+        MissionSupervisor m(s.graph, s.field, s.vehicle, 7200.0, 0, 39, quick());
+        EXPECT_EQ(m.report().status, MissionStatus::InProgress);
+        m.plan_next_leg();
+        const int from = m.current_node(), to = m.planned_route()[1];
+        m.report_leg(expected_edge_times(s.graph, s.vehicle, CostModel::Physical, &s.field)(s.graph.edge_index(from, to),
+                                                                                            s.graph.edges()(s.graph.edge_index(from, to), 0) == from ? 0 : 1) + over);
+        EXPECT_EQ(m.report().reroutes.size(), over > 1.0 ? 1u : 0u) << over;
+        EXPECT_EQ(m.report().status, MissionStatus::InProgress);
+    }
+    MissionOptions bad = quick();
+    bad.reroute_tolerance = -1.0;
+    EXPECT_THROW(MissionSupervisor(s.graph, s.field, s.vehicle, 7200.0, 0, 39, bad), std::invalid_argument);
 }
 
 TEST(Mission, StepByStepWithMeasuredTimes) {

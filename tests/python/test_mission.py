@@ -24,7 +24,8 @@ def test_simulated_mission_completes(scenario):
     assert report.visited[0] == 0 and report.visited[-1] == 39
     assert report.remaining_time >= 0.0
     assert report.route_time == pytest.approx(sum(leg.actual_time for leg in report.legs))
-    overruns = [leg for leg in report.legs if leg.actual_time > leg.expected_time * (1 + 1e-12) and leg.to_node != 39]
+    tolerance = quick_options().reroute_tolerance  # seconds: a leg late by less changes no plan
+    overruns = [leg for leg in report.legs if leg.actual_time > leg.expected_time + tolerance and leg.to_node != 39]
     assert len(report.reroutes) == len(overruns)
 
 

@@ -50,6 +50,10 @@ struct MissionOptions {
     bool learn_forecast_error = true;
     /// Charge the planners' compute time against the battery.
     bool charge_compute_time = false;
+    /// Paper policy: a leg is late (and the route re-planned) when it took more than its expected
+    /// time plus this many seconds; a second or so of overrun changes no plan, and re-planning for
+    /// it only costs compute time.
+    double reroute_tolerance = 1.0;
     void validate() const;
 };
 
@@ -76,6 +80,7 @@ enum class MissionStatus {
     Completed,         ///< the target was reached within the battery
     BatteryExhausted,  ///< the battery ran out (or no route fits the remaining time) before the target
     InfeasibleStart,   ///< no route from the start fits the battery at all
+    InProgress,        ///< not over yet: report() between legs, or after run() stopped on an error
 };
 std::string to_string(MissionStatus status);
 
