@@ -49,14 +49,28 @@ def _lookup(names: List[str], name: Union[str, int]) -> int:
     raise ValueError(f"waypoint = {name!r}: no such waypoint; known: {names[:10]}{' ...' if len(names) > 10 else ''}")
 
 
+_CHUNK = 256  # rows of the distance table held at once: memory O(n * _CHUNK), not O(n^2)
+
+
+def _distances(xy: np.ndarray, rows: slice) -> np.ndarray:
+    d = np.hypot(xy[rows, None, 0] - xy[None, :, 0], xy[rows, None, 1] - xy[None, :, 1])
+    d[np.arange(d.shape[0]), np.arange(rows.start, rows.start + d.shape[0])] = np.inf  # not itself
+    return d
+
+
 def _join_nearest(xy: np.ndarray, k: int) -> List[Tuple[int, int]]:
+    """Each waypoint joined to its k nearest (ties by index), then the pieces joined by their
+    closest pairs (Boruvka rounds), computed a block of rows at a time."""
     n = len(xy)
-    d = np.hypot(xy[:, None, 0] - xy[None, :, 0], xy[:, None, 1] - xy[None, :, 1])
-    np.fill_diagonal(d, np.inf)
+    k = min(k, n - 1)
     edges = set()
-    for i in range(n):
-        for j in np.argsort(d[i], kind="stable")[:min(k, n - 1)]:
-            edges.add((min(i, int(j)), max(i, int(j))))
+    for start in range(0, n, _CHUNK):
+        rows = slice(start, min(n, start + _CHUNK))
+        d = _distances(xy, rows)
+        near = np.argpartition(d, k - 1, axis=1)[:, :k] if k < n - 1 else np.argsort(d, axis=1)[:, :k]
+        i = np.repeat(np.arange(rows.start, rows.stop), k)
+        j = near.ravel()
+        edges.update(zip(np.minimum(i, j).tolist(), np.maximum(i, j).tolist()))
     parent = list(range(n))
 
     def root(a: int) -> int:
@@ -67,12 +81,24 @@ def _join_nearest(xy: np.ndarray, k: int) -> List[Tuple[int, int]]:
 
     for a, b in edges:
         parent[root(a)] = root(b)
-    while len({root(i) for i in range(n)}) > 1:  # join the closest pair across two pieces
+    while True:
         comp = np.array([root(i) for i in range(n)])
-        across = np.where(comp[:, None] != comp[None, :], d, np.inf)
-        a, b = np.unravel_index(np.argmin(across), across.shape)
-        edges.add((min(int(a), int(b)), max(int(a), int(b))))
-        parent[root(int(a))] = root(int(b))
+        if len(set(comp.tolist())) == 1:
+            break
+        # Each piece's closest pair to another piece, all pieces at once.
+        dmin, jmin = np.empty(n), np.empty(n, dtype=np.int64)
+        for start in range(0, n, _CHUNK):
+            rows = slice(start, min(n, start + _CHUNK))
+            d = _distances(xy, rows)
+            d[comp[rows, None] == comp[None, :]] = np.inf
+            jmin[rows] = np.argmin(d, axis=1)
+            dmin[rows] = d[np.arange(d.shape[0]), jmin[rows]]
+        order = np.lexsort((np.arange(n), dmin, comp))
+        _, first = np.unique(comp[order], return_index=True)
+        for i in order[first]:
+            a, b = min(int(i), int(jmin[i])), max(int(i), int(jmin[i]))
+            edges.add((a, b))
+            parent[root(a)] = root(b)
     return sorted(edges)
 
 
