@@ -74,7 +74,7 @@ def main() -> None:
             f'currents = "{DATA / "gridded_current.nc"}"\n'
             'start = "A"\ntarget = "H"\nbattery_time = 90000.0\n'
             'obstacles = "zones.geojson"\nbathymetry = "shelf.nc"\nmin_altitude = 10.0\nmax_depth = 200.0\n')
-        scenario = ap.Scenario.load(folder / "coastal.toml")
+        scenario = ap.Scenario.load(folder / "coastal.toml", allow_outside=True)  # the shipped data
         report = ap.run_mission(scenario, seed=0)
         truth = scenario.truth_field()
         names = scenario._waypoints().names

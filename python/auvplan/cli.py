@@ -28,6 +28,8 @@ def _parser() -> argparse.ArgumentParser:
     m.add_argument("--out", type=Path, help="folder for report.json, legs.csv and mission.geojson (created; existing files are not "
                    "overwritten)")
     m.add_argument("--force", action="store_true", help="overwrite existing files in --out")
+    m.add_argument("--allow-outside", action="store_true",
+                   help="let the scenario name files outside its own folder")
     r = sub.add_parser("reproduce", help="the paper's experiment: seeded missions, summary and figures",
                        description="Fly --missions missions of the paper's scenario (seeds --seed, --seed + 1, ...) "
                                    "and write summary.json, missions.csv, report.md and Figs. 2-7 into --out.")
@@ -46,6 +48,8 @@ def _parser() -> argparse.ArgumentParser:
     b.add_argument("--scheduler", help="address of a Dask distributed scheduler (e.g. tcp://host:8786)")
     b.add_argument("--out", type=Path, default=Path("auvplan-batch"), help="output folder (default ./auvplan-batch)")
     b.add_argument("--no-progress", action="store_true", help="no progress bar")
+    b.add_argument("--allow-outside", action="store_true",
+                   help="let the scenario name files outside its own folder")
     return p
 
 
@@ -54,7 +58,7 @@ def _batch(args: argparse.Namespace) -> int:
     from .scenario import Scenario
 
     try:
-        scenario = Scenario.load(args.scenario)
+        scenario = Scenario.load(args.scenario, allow_outside=args.allow_outside)
         data = batch(scenario, args.missions, args.out, workers=args.workers, scheduler=args.scheduler,
                      progress=not args.no_progress)
     except ValueError as e:
@@ -95,6 +99,9 @@ def _mission(args: argparse.Namespace) -> int:
         print(f"auvplan mission: --seed {args.seed}: must be non-negative", file=sys.stderr)
         return 2
     target = None
+    if args.out is not None and args.out.exists() and not args.out.is_dir():
+        print(f"auvplan mission: --out {args.out}: is a file; --out names a folder", file=sys.stderr)
+        return 2
     if args.out is not None:
         target = args.out / "report.json"
         existing = [args.out / f for f in ("report.json", "legs.csv", "mission.geojson") if (args.out / f).exists()]
@@ -102,7 +109,8 @@ def _mission(args: argparse.Namespace) -> int:
             print(f"auvplan mission: {existing[0]} exists; choose another --out or pass --force", file=sys.stderr)
             return 2
     try:
-        scenario = Scenario.load(args.scenario) if args.scenario is not None else Scenario.paper(args.seed)
+        scenario = (Scenario.load(args.scenario, allow_outside=args.allow_outside) if args.scenario is not None
+                    else Scenario.paper(args.seed))
         report = run_mission(scenario, seed=args.seed)
         frame = scenario.frame()
         graph = scenario.graph() if frame is not None and target is not None else None

@@ -210,9 +210,13 @@ def _die_with_parent() -> None:
         pass
 
 
-def _one_mission(scenario_toml: str, k: int) -> Dict[str, Any]:
-    """Mission k of a batch: the scenario with seed + k, planner seed the same. Runs in a worker."""
+def _one_mission(scenario_toml: str, k: int, base: Optional[str] = None, allow_outside: bool = False) -> Dict[str, Any]:
+    """Mission k of a batch: the scenario with seed + k, planner seed the same. Runs in a worker;
+    the files the scenario names are found from its own folder, `base`, as in the parent."""
     scenario = Scenario.from_toml(scenario_toml)
+    if base is not None:
+        scenario._base = Path(base)
+        scenario._allow_outside = allow_outside
     scenario.seed += k
     report = run_mission(scenario, seed=scenario.seed)
     data = report_to_dict(report)
@@ -372,6 +376,8 @@ def _fly_batch(scenario: Scenario, todo: List[int], log: Path, done: Dict[int, D
     import sys
 
     text = scenario.to_toml()
+    base = getattr(scenario, "_base", None)
+    where = (str(base) if base is not None else None, bool(getattr(scenario, "_allow_outside", False)))
 
     def record(entry: Dict[str, Any]) -> None:
         if entry["mission"] in done:
@@ -388,7 +394,7 @@ def _fly_batch(scenario: Scenario, todo: List[int], log: Path, done: Dict[int, D
                 from distributed import Client, as_completed
 
                 with Client(scheduler) as client:
-                    futures = [client.submit(_one_mission, text, k, pure=False) for k in todo]
+                    futures = [client.submit(_one_mission, text, k, *where, pure=False) for k in todo]
                     try:
                         for future in _progress(as_completed(futures), len(futures), progress):
                             record(future.result())
@@ -405,7 +411,7 @@ def _fly_batch(scenario: Scenario, todo: List[int], log: Path, done: Dict[int, D
                 pool = ProcessPoolExecutor(max_workers=workers, mp_context=multiprocessing.get_context("spawn"),
                                            initializer=_die_with_parent)
                 try:
-                    futures = [pool.submit(_one_mission, text, k) for k in todo]
+                    futures = [pool.submit(_one_mission, text, k, *where) for k in todo]
                     try:
                         for future in _progress(completed(futures), len(futures), progress):
                             record(future.result())
@@ -427,6 +433,6 @@ def _fly_batch(scenario: Scenario, todo: List[int], log: Path, done: Dict[int, D
                     pool.shutdown(wait=False, cancel_futures=True)
             else:
                 for k in _progress(todo, len(todo), progress):
-                    record(_one_mission(text, k))
+                    record(_one_mission(text, k, *where))
     except KeyboardInterrupt:
         raise BatchInterrupted(out, len([k for k in done if k < missions]), missions) from None

@@ -155,9 +155,20 @@ class Scenario:
 
     # -- files -------------------------------------------------------------------------------------
     def _path(self, name: str) -> Path:
-        p = Path(getattr(self, name))
+        """A file the scenario names, relative to the scenario's folder. A scenario loaded from a
+        file may only name files under its own folder (they are shared between people): anything
+        else needs Scenario.load(..., allow_outside=True) or the CLI's --allow-outside."""
+        value = getattr(self, name)
+        p = Path(value)
         base = getattr(self, "_base", None)
-        return p if p.is_absolute() or base is None else base / p
+        if base is None:
+            return p
+        full = p if p.is_absolute() else base / p
+        if not getattr(self, "_allow_outside", False) and not full.resolve().is_relative_to(base):
+            raise ValueError(f"{name} = {value!r}: outside the scenario's folder {str(base)!r}; a scenario file may "
+                             "only name files under its own folder (Scenario.load(path, allow_outside=True) or "
+                             "--allow-outside lifts this)")
+        return full
 
     def _origin(self) -> Optional[tuple]:
         if not self.origin:
@@ -396,7 +407,9 @@ class Scenario:
         return s
 
     @staticmethod
-    def load(path: Union[str, Path]) -> "Scenario":
+    def load(path: Union[str, Path], allow_outside: bool = False) -> "Scenario":
+        """The scenario in a TOML file. The files it names are relative to its folder and must lie
+        under it unless allow_outside is true."""
         p = Path(path)
         if not p.is_file():
             raise ValueError(f"scenario = {str(path)!r}: no such file")
@@ -406,6 +419,7 @@ class Scenario:
             raise ValueError(f"scenario = {str(path)!r}: not UTF-8 text (byte {e.start})") from None
         s = Scenario.from_toml(text)
         s._base = p.resolve().parent  # files named in it are relative to it
+        s._allow_outside = bool(allow_outside)
         return s
 
 

@@ -149,6 +149,11 @@ CASES = [
     ("M57", "a NaN initial point",
      lambda t: ap.minimize(lambda x: float(x @ x), [[-1, 1]] * 2, solver="nlopt:LN_BOBYQA",
                            initial_point=[float("nan")] * 2), r"initial_point\[0\] = nan: must be finite"),
+    ("M58", "a scenario naming a file outside its folder",
+     lambda t: _toml(t, '[scenario]\nwaypoints = "../../etc/passwd"\n').graph(),
+     r"waypoints = '../../etc/passwd': outside the scenario's folder"),
+    ("M59", "`auvplan mission --out` naming a file", lambda t: _mission_into_a_file(t),
+     lambda result: _exit_status(2, "is a file")(result)),
 ]
 
 
@@ -175,6 +180,28 @@ def _cftime(tmp):
                        "lat": ("lat", [0.0, 0.1, 0.2], {"units": "degrees_north"}),
                        "lon": ("lon", [0.0, 0.1, 0.2], {"units": "degrees_east"})}).to_netcdf(p)
     return p
+
+
+def _mission_into_a_file(tmp):
+    import contextlib
+    import io
+
+    from auvplan.cli import main
+
+    target = Path(tmp) / "taken"
+    target.write_text("precious")
+    err = io.StringIO()
+    with contextlib.redirect_stderr(err), contextlib.redirect_stdout(io.StringIO()):
+        status = main(["mission", "--out", str(target)])
+    return status, err.getvalue(), target.read_text()
+
+
+def _exit_status(want, text):
+    """An answer check: the CLI exits with `want`, says `text`, and the file is untouched."""
+    def check(result):
+        status, err, kept = result
+        assert status == want and text in err and kept == "precious", result
+    return check
 
 
 def _negative_leg():
