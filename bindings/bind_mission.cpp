@@ -1,12 +1,48 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <mutex>
+#include <string>
+#include <unordered_set>
+
+#include "auvplan/error.hpp"
 #include "auvplan/mission.hpp"
 #include "convert.hpp"
 
 namespace py = pybind11;
 using namespace auvplan;
 using namespace auvplan::glue;
+
+namespace {
+/// Marks an object as inside a call for the guard's lifetime; a second, concurrent call on the
+/// same object (from another thread, the GIL being released) is refused.
+class InUse {
+public:
+    InUse(const void* object, const char* call) : object_(object) {
+        const std::lock_guard<std::mutex> lock(mutex());
+        if (!busy().insert(object).second)
+            throw Error(std::string(call) + ": the object is in use by another thread (one mission, one thread at a "
+                        "time: give each thread its own, or wait for the other call to return)");
+    }
+    ~InUse() {
+        const std::lock_guard<std::mutex> lock(mutex());
+        busy().erase(object_);
+    }
+    InUse(const InUse&) = delete;
+    InUse& operator=(const InUse&) = delete;
+
+private:
+    static std::mutex& mutex() {
+        static std::mutex m;
+        return m;
+    }
+    static std::unordered_set<const void*>& busy() {
+        static std::unordered_set<const void*> s;
+        return s;
+    }
+    const void* object_;
+};
+}  // namespace
 
 void bind_mission(py::module_& m) {
     py::class_<MissionOptions>(m, "MissionOptions")
@@ -65,8 +101,12 @@ void bind_mission(py::module_& m) {
         .def_readonly("warnings", &MissionReport::warnings)
         .def_readonly("dropped_edges", &MissionReport::dropped_edges);
 
+    // One supervisor flies one mission from one thread at a time: its calls release the GIL, so a
+    // second thread could otherwise change it mid-call (double free, a wrong mission). Each call
+    // takes the supervisor for its duration and a concurrent call is refused with a clear error.
     py::class_<MissionSupervisor>(m, "MissionSupervisor",
-                                  "Plans a route, plans and flies its legs, re-routes when a leg runs late")
+                                  "Plans a route, plans and flies its legs, re-routes when a leg runs late. One "
+                                  "thread at a time: a call while another thread is inside one raises AuvplanError.")
         .def(py::init([](const OperatingGraph& graph, const CurrentField& field, const Vehicle& vehicle,
                          py::object battery_time, py::object start, py::object target, const MissionOptions& options) {
                  const double battery = to_double(battery_time, "battery_time");
@@ -76,20 +116,35 @@ void bind_mission(py::module_& m) {
              }),
              py::arg("graph"), py::arg("field"), py::arg("vehicle"), py::arg("battery_time"), py::arg("start"),
              py::arg("target"), py::arg("options") = MissionOptions{}, py::keep_alive<1, 2>(), py::keep_alive<1, 3>())
-        .def("done", &MissionSupervisor::done)
-        .def_property_readonly("current_node", &MissionSupervisor::current_node)
-        .def_property_readonly("planned_route", &MissionSupervisor::planned_route)
+        .def("done", [](const MissionSupervisor& s) {
+            const InUse use(&s, "MissionSupervisor.done");
+            return s.done();
+        })
+        .def_property_readonly("current_node", [](const MissionSupervisor& s) {
+            const InUse use(&s, "MissionSupervisor.current_node");
+            return s.current_node();
+        })
+        .def_property_readonly("planned_route", [](const MissionSupervisor& s) {
+            const InUse use(&s, "MissionSupervisor.planned_route");
+            return s.planned_route();
+        })
         .def("plan_next_leg", [](MissionSupervisor& s) {
+            const InUse use(&s, "MissionSupervisor.plan_next_leg");
             py::gil_scoped_release release;
             return s.plan_next_leg();
         }, "The next leg's LocalPath (plan, then fly it and report_leg the measured time)")
         .def("report_leg", [](MissionSupervisor& s, py::object measured) {
             const double t = to_double(measured, "measured_time");
+            const InUse use(&s, "MissionSupervisor.report_leg");
             py::gil_scoped_release release;
             s.report_leg(t);
         }, py::arg("measured_time"))
-        .def("report", &MissionSupervisor::report)
+        .def("report", [](const MissionSupervisor& s) {
+            const InUse use(&s, "MissionSupervisor.report");
+            return s.report();
+        })
         .def("run", [](MissionSupervisor& s, const CurrentField& truth) {
+            const InUse use(&s, "MissionSupervisor.run");
             py::gil_scoped_release release;
             return s.run(truth);
         }, py::arg("truth"), "Fly the whole mission through `truth` (simulated)");

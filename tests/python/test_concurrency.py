@@ -83,3 +83,39 @@ def test_missions_are_identical_alone_in_threads_and_in_batch_workers(tmp_path):
     data = batch(ap.Scenario.paper(0), 4, tmp_path, workers=2, progress=False)
     in_workers = [(m["visited"], m["route_time"], m["remaining_time"], m["status"]) for m in data["missions"]]
     assert in_workers == alone
+
+
+def test_one_supervisor_shared_by_eight_threads_refuses_concurrent_calls():
+    # Eight threads hammer one supervisor: every call either runs alone or is refused with the
+    # in-use error; nothing crashes and the mission that results is the one a single thread flies.
+    g = ap.OperatingGraph.random(40, seed=0)
+    alone = ap.MissionSupervisor(g, FIELD, V, 7200.0, 0, 39).run(FIELD)
+    shared = ap.MissionSupervisor(g, FIELD, V, 7200.0, 0, 39)
+    refused, other = [], []
+    stop = threading.Event()
+
+    def poke():
+        while not stop.is_set():
+            for call in (shared.report, shared.done, lambda: shared.current_node, lambda: shared.planned_route):
+                try:
+                    call()
+                except ap.AuvplanError as e:
+                    (refused if "in use by another thread" in str(e) else other).append(str(e))
+
+    pokers = [threading.Thread(target=poke) for _ in range(7)]
+    for t in pokers:
+        t.start()
+    try:
+        while True:
+            try:
+                report = shared.run(FIELD)
+                break
+            except ap.AuvplanError as e:  # a poker held it at that moment: try again
+                assert "in use by another thread" in str(e)
+    finally:
+        stop.set()
+        for t in pokers:
+            t.join()
+    assert not other
+    assert report.status == alone.status and list(report.visited) == list(alone.visited)
+    assert refused  # the pokers did meet the running mission
