@@ -17,6 +17,7 @@ def _parser() -> argparse.ArgumentParser:
         description="Plan and time long-range AUV missions (route planner, local path planner, mission supervisor).",
     )
     p.add_argument("--version", action="version", version=f"auvplan {__version__}")
+    p.add_argument("--debug", action="store_true", help="show the Python traceback of an error")
     sub = p.add_subparsers(dest="command", metavar="COMMAND")
     sub.add_parser("solvers", help="list the solver names accepted by every planner", description="List solver names.")
     m = sub.add_parser("mission", help="plan and fly one mission; a table of legs and a JSON report",
@@ -133,9 +134,47 @@ def _mission(args: argparse.Namespace) -> int:
     return 0 if report.status != "infeasible_start" else 1
 
 
+# What reaches the top of a command: bad input (exit status 2), a run that failed (1), or an
+# interrupt (130). One line on stderr each, the traceback only with --debug.
+_BAD_INPUT = (ValueError, TypeError, KeyError, IndexError, AttributeError, OverflowError, RecursionError,
+              UnicodeError, OSError, MemoryError)
+
+
 def main(argv: Optional[Sequence[str]] = None) -> int:
     parser = _parser()
     args = parser.parse_args(argv)
+    try:
+        return _run(args, parser)
+    except KeyboardInterrupt:
+        if args.debug:
+            raise
+        print(f"auvplan {args.command or ''}: interrupted".replace("  ", " "), file=sys.stderr)
+        return 130
+    except _BAD_INPUT as e:
+        if args.debug:
+            raise
+        print(f"auvplan {args.command}: {_one_line(e)}", file=sys.stderr)
+        return 2
+    except Exception as e:  # noqa: BLE001 - the planners' own errors, and anything unforeseen
+        if args.debug:
+            raise
+        from . import AuvplanError
+
+        kind = "" if isinstance(e, AuvplanError) else f"internal error ({type(e).__name__}; please report it): "
+        print(f"auvplan {args.command}: {kind}{_one_line(e)} (--debug shows the traceback)", file=sys.stderr)
+        return 1
+
+
+def _one_line(e: BaseException) -> str:
+    text = " ".join(str(e).split()) or type(e).__name__
+    if isinstance(e, RecursionError):
+        text = "the input is nested too deeply to read"
+    elif isinstance(e, MemoryError):
+        text = "not enough memory for this input"
+    return text if len(text) <= 400 else text[:397] + "..."
+
+
+def _run(args: argparse.Namespace, parser: argparse.ArgumentParser) -> int:
     if args.command == "solvers":
         for name in solver_names():
             print(name)

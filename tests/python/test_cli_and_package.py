@@ -2,6 +2,8 @@ import subprocess
 import sys
 from importlib import resources
 
+import pytest
+
 import auvplan as ap
 
 
@@ -120,3 +122,15 @@ def test_reproduce_command(tmp_path):
     again = run("reproduce", "--missions", "1", "--out", str(out))
     assert again.returncode == 2 and "not empty" in again.stderr  # never overwrites silently
     assert run("reproduce", "--help").returncode == 0
+
+
+def test_the_cli_reports_every_error_in_one_line_and_a_status(tmp_path, capsys):
+    from auvplan.cli import main
+
+    deep = tmp_path / "deep.toml"
+    deep.write_text("[scenario]\nseed = " + "[" * 50000 + "]" * 50000 + "\n")
+    assert main(["mission", str(deep)]) == 2
+    err = capsys.readouterr().err
+    assert err.startswith("auvplan mission: ") and "Traceback" not in err and err.count("\n") == 1
+    with pytest.raises(RecursionError):  # --debug: the traceback, for a bug report
+        main(["--debug", "mission", str(deep)])
