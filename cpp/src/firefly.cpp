@@ -10,8 +10,15 @@
 
 namespace auvplan {
 
+namespace {
+constexpr int kMaxPopulation = 100000;
+}  // namespace
+
 void FireflyOptions::validate() const {
-    if (population < 2) detail::fail_argument("population", population, "must be at least 2");
+    // Sizes that drive memory are bounded before anything is allocated (a population of 1e9
+    // would be a std::bad_alloc, or the machine's memory, otherwise).
+    if (population < 2 || population > kMaxPopulation)
+        detail::fail_argument("population", population, "must lie in [2, " + std::to_string(kMaxPopulation) + "]");
     if (iterations < 0) detail::fail_argument("iterations", iterations, "must be non-negative");
     detail::require_non_negative("beta0", beta0);
     detail::require_non_negative("gamma", gamma);

@@ -38,7 +38,9 @@ struct Components {
 }  // namespace
 
 void RandomGraphOptions::validate() const {
-    if (n_nodes < 2) detail::fail_argument("n_nodes", n_nodes, "must be at least 2");
+    constexpr int kMaxNodes = 1000000;  // a bound on memory, checked before anything is built
+    if (n_nodes < 2 || n_nodes > kMaxNodes)
+        detail::fail_argument("n_nodes", n_nodes, "must lie in [2, " + std::to_string(kMaxNodes) + "]");
     detail::require_positive("extent_x", extent_x);
     detail::require_positive("extent_y", extent_y);
     detail::require_non_negative("extent_z", extent_z);

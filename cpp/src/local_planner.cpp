@@ -271,7 +271,8 @@ void LocalPathOptions::validate() const {
     if (spread_candidates < 0) detail::fail_argument("spread_candidates", spread_candidates, "must be non-negative");
     if (initial_path.rows() == 1) detail::fail_argument("initial_path.shape[0]", 1, "needs 0 (none) or at least 2 points");
     if (!initial_path.allFinite()) detail::fail_argument("initial_path", "non-finite entry", "must be finite");
-    if (output_samples < 2) detail::fail_argument("output_samples", output_samples, "must be at least 2");
+    if (output_samples < 2 || output_samples > 1000000)
+        detail::fail_argument("output_samples", output_samples, "must lie in [2, 1000000]");
 }
 
 LocalPathPlanner::LocalPathPlanner(LocalPathOptions options) : options_(std::move(options)) { options_.validate(); }

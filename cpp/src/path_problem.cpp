@@ -44,7 +44,12 @@ void MapBounds::validate() const {
 }
 
 void LocalPathProblemOptions::validate() const {
-    if (control_points < 1) detail::fail_argument("control_points", control_points, "must be at least 1");
+    constexpr int kMaxControlPoints = 1000, kMaxSamples = 100000;  // bounds on memory and time, checked first
+    if (control_points < 1 || control_points > kMaxControlPoints)
+        detail::fail_argument("control_points", control_points,
+                              "must lie in [1, " + std::to_string(kMaxControlPoints) + "]");
+    if (samples > kMaxSamples)
+        detail::fail_argument("samples", samples, "must be at most " + std::to_string(kMaxSamples));
     if (degree < 1) detail::fail_argument("degree", degree, "must be at least 1");
     if (control_points + 2 < degree + 1)
         detail::fail_argument("degree", degree,

@@ -79,12 +79,16 @@ ReferencePath plan_once(const Eigen::Vector3d& start, const Eigen::Vector3d& goa
 }  // namespace
 
 void ReferencePlannerOptions::validate() const {
-    if (grid_cells < 4) detail::fail_argument("grid_cells", grid_cells, "must be at least 4");
+    // (grid_cells + 1)^2 nodes of 12 bytes and more: 4096 cells is about 200 MB.
+    constexpr int kMaxCells = 4096;
+    if (grid_cells < 4 || grid_cells > kMaxCells)
+        detail::fail_argument("grid_cells", grid_cells, "must lie in [4, " + std::to_string(kMaxCells) + "]");
     if (stencil_radius < 1 || stencil_radius > 16)
         detail::fail_argument("stencil_radius", stencil_radius, "must lie in [1, 16]");
     detail::require_non_negative("window_margin", window_margin);
     detail::require_finite("start_time", start_time);
-    if (samples_per_move < 1) detail::fail_argument("samples_per_move", samples_per_move, "must be at least 1");
+    if (samples_per_move < 1 || samples_per_move > 64)
+        detail::fail_argument("samples_per_move", samples_per_move, "must lie in [1, 64]");
     if (relax_sweeps < 0) detail::fail_argument("relax_sweeps", relax_sweeps, "must be non-negative");
     detail::require_non_negative("clearance", clearance);
 }

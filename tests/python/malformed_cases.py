@@ -154,6 +154,16 @@ CASES = [
      r"waypoints = '../../etc/passwd': outside the scenario's folder"),
     ("M59", "`auvplan mission --out` naming a file", lambda t: _mission_into_a_file(t),
      lambda result: _exit_status(2, "is a file")(result)),
+    ("M60", "a graph too large for memory", lambda t: ap.OperatingGraph.random(10**7),
+     r"n_nodes = 10000000: must lie in \[2, 1000000\]"),
+    ("M61", "a spline of a million control points",
+     lambda t: ap.plan_local_path([0, 0, 10], [1000, 0, 10], ap.UniformCurrentField(0, 0), V, control_points=10**6),
+     r"control_points = 1000000: must lie in \[1, 1000\]"),
+    ("M62", "a lattice of a million cells a side",
+     lambda t: ap.reference_path([0, 0, 10], [1000, 0, 10], ap.UniformCurrentField(0, 0), 2.0, grid_cells=10**6),
+     r"grid_cells = 1000000: must lie in \[4, 4096\]"),
+    ("M63", "a population of a billion", lambda t: ap.minimize(lambda x: 0.0, [[0, 1]], population=10**9),
+     r"population = 1000000000: must lie in \[2, 100000\]"),
 ]
 
 
