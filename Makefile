@@ -67,6 +67,7 @@ bench: python
 	$(VENV)/bin/python benchmarks/optimizers.py
 	$(VENV)/bin/python benchmarks/local_paths.py
 	$(VENV)/bin/python benchmarks/local_paths.py --obstacles
+	$(VENV)/bin/python benchmarks/coastal_mission.py
 	$(VENV)/bin/python benchmarks/routes.py
 	$(VENV)/bin/python benchmarks/missions.py
 	$(VENV)/bin/python benchmarks/currents.py
