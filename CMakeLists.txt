@@ -73,6 +73,11 @@ target_include_directories(auvplan PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(auvplan PUBLIC Eigen3::Eigen PRIVATE ${AUVPLAN_NLOPT_TARGET})
 target_compile_options(auvplan PRIVATE -Wall -Wextra -Wpedantic)
+if(AUVPLAN_BUILD_PYTHON)
+  # Inside the extension module the library's functions call each other directly (hidden
+  # symbols: no PLT hop on every current lookup); nothing outside the module links to them.
+  set_target_properties(auvplan PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+endif()
 
 if(AUVPLAN_BUILD_PYTHON)
   add_subdirectory(bindings)
