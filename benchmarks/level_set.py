@@ -9,14 +9,18 @@ V the vehicle's speed through the water (0 inside obstacles, where u is 0 too) a
 (steady, sampled on the grid). The arrival time at the goal is the first time phi(goal) <= 0,
 interpolated between steps. Second-order ENO differences, upwind for both terms (the Godunov rule
 for V |grad phi|, the current's sign for u . grad phi), second-order Runge-Kutta (Heun) in time,
-a CFL number of 0.4. No difference crosses an obstacle's boundary (first order beside one), and
+a CFL number of 0.4. The window's border is a wall. No difference crosses an obstacle's boundary (first order beside one), and
 phi is re-set every four steps to the signed distance to the front measured round the obstacles
 (scikit-fmm's fast marching on the masked grid): without it the levels behind an obstacle would
 move on as if it were not there. The front starts as the exact circle of a short time tau in the current at the
 start (radius V tau = 8 cells about start + u tau), so the point source needs no resolving.
 
-Its error is first-to-second order in the spacing; `--check` in local_paths.py measures it on the
-closed forms (a uniform current; the tangent-arc-tangent path round a disc in still water).
+Its error is first-to-second order in the spacing: +0.05 % on a uniform current's closed form, +0.8 to
++1.2 % round a disc in still water (the obstacle's staircase), so near obstacles it is a pessimistic
+reference. The window must hold the optimal path with room to spare: where the path runs along the
+window's edge the front was seen to run faster than physics allows (1.5 % on a current barrier whose
+optimal path touched a 0.4-leg-length window), hence the wall at the border and the wider window the
+benchmark uses (0.6).
 """
 
 from __future__ import annotations
@@ -103,12 +107,20 @@ def arrival_time(start, goal, current, speed: float, blocked=None, cells: int = 
 
     limit = max_time if max_time is not None else 20.0 * L / speed
     previous = at_goal(phi)
+    # The window's border is a wall: a front may not run along the edge of the grid faster than
+    # physics allows (a padded edge let it, where a window clips the optimal path), so a window too
+    # small can only make the time longer, never shorter.
+    obstacles = bool((F == 0.0).any())
+    F[0, :] = F[-1, :] = F[:, 0] = F[:, -1] = 0.0
+    for a in (u, v):
+        a[0, :] = a[-1, :] = a[:, 0] = a[:, -1] = 0.0
     land = F == 0.0
-    if land.any():
+    if obstacles:
         import skfmm  # scikit-fmm: fast-marching distances that go round masked cells
+
     steps = 0
     while t < limit:
-        if land.any() and steps % 4 == 0:
+        if obstacles and steps % 4 == 0:
             # Every level but the front moves too, straight past an obstacle: re-set phi to the
             # signed distance to the front measured round the obstacles (land cells keep theirs),
             # so that no level can arrive behind one before the front.

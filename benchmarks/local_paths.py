@@ -269,7 +269,7 @@ def obstacle_run(n_arch: int, n_round: int, n_barrier: int) -> str:
             p = np.column_stack([x, y])
             return np.any([obstacle_cases.inside(r, p) for r in rings], axis=0) if rings else np.zeros(len(p), bool)
 
-        front = level_set.arrival_time(a, b, current, V.speed, blocked=blocked, cells=300, margin=0.4)
+        front = level_set.arrival_time(a, b, current, V.speed, blocked=blocked, cells=200, margin=0.6)
         best = min([fine, front] + ([analytic] if analytic else []))
         refs.append((fine / best, front / best))
         leg, t_leg = timed(lambda: ap.plan_local_path(a, b, field, V, seed=1))
@@ -309,7 +309,7 @@ def obstacle_run(n_arch: int, n_round: int, n_barrier: int) -> str:
         f"Produced by `python benchmarks/local_paths.py --obstacles` (auvplan {ap.__version__}, scipy "
         f"{scipy.__version__}, Python {platform.python_version()}, {platform.machine()}); vehicle `Vehicle.paper()`, "
         "physical model. The optimum: the better of a fine lattice (500 cells, 6-ring stencil), a level-set front "
-        "(300 cells along the leg) and the analytic optimum where there is one; the two reference columns are each's "
+        "(200 cells along the leg, its window's border a wall) and the analytic optimum where there is one; the two reference columns are each's "
         "excess over it. Each planner's cell: its time over the optimum, its wall time, and its flown samples or "
         "segments found in land by an independent point-in-polygon and crossing test.", "",
         "| case | optimum (s) | fine lattice | level set | auvplan `plan_local_path` | reference planner (default "
