@@ -92,6 +92,18 @@ std::shared_ptr<const GridCurrentField> sampled_copy(const CurrentField& f, cons
     return std::make_shared<GridCurrentField>(xs, ys, u, v, policy);
 }
 
+/// A lattice path searched on a copy of the field, with its time in the field itself (which decides).
+ReferencePath timed_in(const CurrentField& field, const CurrentField& lattice, ReferencePath ref, double speed,
+                       double start_time) {
+    if (&lattice != &field && ref.reachable) {
+        PathCostOptions exact;
+        exact.start_time = start_time;
+        ref.travel_time = evaluate_path(ref.points, field, Vehicle::unconstrained(speed), exact).travel_time;
+        ref.reachable = std::isfinite(ref.travel_time);
+    }
+    return ref;
+}
+
 /// The box holding both the optimiser's window and the global lattice's, with a margin.
 void search_window(const Eigen::Vector3d& start, const Eigen::Vector3d& goal, const LocalPathProblemOptions& p,
                    const ReferencePlannerOptions& r, Eigen::Vector2d& lo, Eigen::Vector2d& hi) {
@@ -334,13 +346,8 @@ LocalPath search(const LocalPathOptions& o, const Eigen::Vector3d& start, const 
         const bool had_reachable = reachable_seed();
         const int levels = field.has_gaps() ? 1 : 3;
         for (int level = 0; level < levels; ++level) {
-            ReferencePath ref = plan_reference_path(start, goal, lattice, vehicle.speed, ro);
-            if (&lattice != &field && ref.reachable) {  // its time in the field, not the copy's
-                PathCostOptions exact;
-                exact.start_time = ro.start_time;
-                ref.travel_time = evaluate_path(ref.points, field, Vehicle::unconstrained(vehicle.speed), exact).travel_time;
-                ref.reachable = std::isfinite(ref.travel_time);
-            }
+            const ReferencePath ref = timed_in(field, lattice, plan_reference_path(start, goal, lattice, vehicle.speed, ro),
+                                               vehicle.speed, ro.start_time);
             out.reference_time = ref.travel_time;
             reference_message = ref.reachable ? "" : ref.message;
             if (ref.reachable) {
@@ -508,15 +515,7 @@ LocalPath LocalPathPlanner::plan(const Eigen::Vector3d& start, const Eigen::Vect
     const SearchFields& global_fields = open_water ? *open_water : fields;
     in = {global_fields.model.get(), global_fields.lattice.get(), nullptr};
     const CurrentField& lattice = in.lattice ? *in.lattice : in.model ? *in.model : field;
-    auto timed = [&](ReferencePath ref) {  // its time in the field, not in a copy
-        if (&lattice != &field && ref.reachable) {
-            PathCostOptions exact;
-            exact.start_time = t0;
-            ref.travel_time = evaluate_path(ref.points, field, Vehicle::unconstrained(vehicle.speed), exact).travel_time;
-            ref.reachable = std::isfinite(ref.travel_time);
-        }
-        return ref;
-    };
+    auto timed = [&](ReferencePath ref) { return timed_in(field, lattice, std::move(ref), vehicle.speed, t0); };
     std::vector<ReferencePath> global;
     r.clearance = o.reference.clearance;
     global.push_back(timed(plan_reference_path(start, goal, lattice, vehicle.speed, r)));

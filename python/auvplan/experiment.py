@@ -249,11 +249,6 @@ def _read_log(log: Path) -> tuple:
     return done, untidy
 
 
-def _finished(log: Path) -> Dict[int, Dict[str, Any]]:
-    """Missions already in the log (see _read_log)."""
-    return _read_log(log)[0]
-
-
 class BatchInterrupted(Exception):
     """A batch stopped by Ctrl-C (SIGINT) or SIGTERM: every finished mission is in the log."""
 

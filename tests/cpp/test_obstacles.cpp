@@ -30,6 +30,17 @@ Eigen::MatrixX2d circle(double cx, double cy, double r, int n) {
     return p;
 }
 
+/// A seven-pointed star of 300 vertices (radius 600-1400 m) with a round hole of 300 m.
+std::vector<Eigen::MatrixX2d> star_with_a_hole() {
+    const int n = 300;
+    Eigen::MatrixX2d star(n, 2);
+    for (int k = 0; k < n; ++k) {
+        const double a = 2 * kPi * k / n, r = 1000.0 * (1.0 + 0.4 * std::sin(7 * a));
+        star.row(k) << r * std::cos(a), r * std::sin(a);
+    }
+    return {star, circle(100.0, -50.0, 300.0, 40)};
+}
+
 std::shared_ptr<ObstructedField> obstructed(std::shared_ptr<const CurrentField> f, std::vector<NoGoZone> zones) {
     return std::make_shared<ObstructedField>(std::move(f), std::make_shared<Obstacles>(std::move(zones)));
 }
@@ -43,13 +54,7 @@ int blocked_samples(const Obstacles& o, const Eigen::MatrixX3d& p) {
 }  // namespace
 
 TEST(Obstacles, PointsInsideAStarWithAHoleAgreeWithBruteForce) {
-    const int n = 300;
-    Eigen::MatrixX2d star(n, 2);
-    for (int k = 0; k < n; ++k) {
-        const double a = 2 * kPi * k / n, r = 1000.0 * (1.0 + 0.4 * std::sin(7 * a));
-        star.row(k) << r * std::cos(a), r * std::sin(a);
-    }
-    const std::vector<Eigen::MatrixX2d> rings{star, circle(100.0, -50.0, 300.0, 40)};
+    const std::vector<Eigen::MatrixX2d> rings = star_with_a_hole();
     const Obstacles o({NoGoZone{rings, -INFINITY, INFINITY, "star"}});
     std::mt19937 rng(1);
     std::uniform_real_distribution<double> u(-1500.0, 1500.0);
@@ -65,13 +70,7 @@ TEST(Obstacles, RegionsCalledClearHoldNoForbiddenPoint) {
     // region_clear may say "not sure" (false) but never "clear" for a box that meets a zone:
     // checked on a dense lattice of points in each box and on the box's edges, against the
     // brute-force test; the depth range and the seabed are honoured too.
-    const int n = 300;
-    Eigen::MatrixX2d star(n, 2);
-    for (int k = 0; k < n; ++k) {
-        const double a = 2 * kPi * k / n, r = 1000.0 * (1.0 + 0.4 * std::sin(7 * a));
-        star.row(k) << r * std::cos(a), r * std::sin(a);
-    }
-    const std::vector<Eigen::MatrixX2d> rings{star, circle(100.0, -50.0, 300.0, 40)};
+    const std::vector<Eigen::MatrixX2d> rings = star_with_a_hole();
     const Obstacles o({NoGoZone{rings, 0.0, 50.0, "star"}});
     std::mt19937 rng(2);
     std::uniform_real_distribution<double> u(-2000.0, 2000.0), w(1.0, 600.0);
