@@ -22,38 +22,44 @@ def option_names(options: Any, exclude: Iterable[str] = ("seed",)) -> list:
     return sorted(n for n in dir(options) if not n.startswith("_") and n not in skip)
 
 
+def shown(value: Any, limit: int = 60) -> str:
+    """repr(value), cut to `limit` characters: a message quotes a value, not a megabyte of it."""
+    text = repr(value)
+    return text if len(text) <= limit else text[:limit] + "..."
+
+
 def coerce(name: str, value: Any, kind: str) -> Any:
     """value checked and converted to kind ("int", "float", "bool", "str", "callable", "array")."""
     if kind == "int":
         if isinstance(value, bool):
-            raise ValueError(f"{name} = {value!r}: must be an integer")
+            raise ValueError(f"{name} = {shown(value)}: must be an integer")
         try:
             return operator.index(value)
         except TypeError:
-            raise ValueError(f"{name} = {value!r}: must be an integer") from None
+            raise ValueError(f"{name} = {shown(value)}: must be an integer") from None
     if kind == "float":
         if isinstance(value, (bool, str)) or value is None:
-            raise ValueError(f"{name} = {value!r}: must be a number")
+            raise ValueError(f"{name} = {shown(value)}: must be a number")
         try:
             v = float(value)
-        except (TypeError, ValueError):
-            raise ValueError(f"{name} = {value!r}: must be a number") from None
+        except (TypeError, ValueError, OverflowError):  # OverflowError: an int past the largest double
+            raise ValueError(f"{name} = {shown(value)}: must be a number") from None
         if math.isnan(v):
-            raise ValueError(f"{name} = {value!r}: must not be NaN")
+            raise ValueError(f"{name} = {shown(value)}: must not be NaN")
         return v
     if kind == "bool":
         if not isinstance(value, bool):
-            raise ValueError(f"{name} = {value!r}: must be True or False")
+            raise ValueError(f"{name} = {shown(value)}: must be True or False")
         return value
     if kind == "str":
         if value is None:
             return ""
         if not isinstance(value, str):
-            raise ValueError(f"{name} = {value!r}: must be a string or None")
+            raise ValueError(f"{name} = {shown(value)}: must be a string or None")
         return value
     if kind == "callable":
         if value is not None and not callable(value):
-            raise ValueError(f"{name} = {value!r}: must be callable or None")
+            raise ValueError(f"{name} = {shown(value)}: must be callable or None")
         return value
     return value  # arrays are checked by shape in the core
 
@@ -73,7 +79,7 @@ def kind_of(name: str, default: Any) -> str:
 def seed_value(seed: Any) -> int:
     seed = coerce("seed", seed, "int")
     if seed < 0 or seed >= 2**64:
-        raise ValueError(f"seed = {seed!r}: must lie in [0, 2**64)")
+        raise ValueError(f"seed = {shown(seed)}: must lie in [0, 2**64)")
     return seed
 
 
@@ -82,16 +88,16 @@ def apply(options: Mapping[str, Any], targets: Dict[str, Tuple[Any, str]], conte
     for name, value in options.items():
         if name not in targets:
             valid = ", ".join(sorted(targets))
-            raise ValueError(f"{name} = {value!r}: not an option of {context}; valid: {valid}")
+            raise ValueError(f"{name} = {shown(value)}: not an option of {context}; valid: {valid}")
         obj, field = targets[name]
         kind = kind_of(name, getattr(obj, field))
         value = coerce(name, value, kind)
         if kind == "int" and value < 0:
-            raise ValueError(f"{name} = {value!r}: must be non-negative")
+            raise ValueError(f"{name} = {shown(value)}: must be non-negative")
         try:
             setattr(obj, field, value)
         except TypeError:
-            raise ValueError(f"{name} = {value!r}: out of range") from None
+            raise ValueError(f"{name} = {shown(value)}: out of range") from None
 
 
 def fields(obj: Any, prefix: str = "", exclude: Iterable[str] = ("seed",)) -> Dict[str, Tuple[Any, str]]:

@@ -364,6 +364,16 @@ def _sigterm_as_interrupt():
         signal.signal(signal.SIGTERM, previous)
 
 
+def _connect(client_type: Any, scheduler: str) -> Any:
+    """A Dask client of the scheduler, or a ValueError naming it (not the OSError of a timeout,
+    nor the AssertionError distributed raises for a port past 65535)."""
+    try:
+        return client_type(scheduler, timeout="10s")
+    except Exception as e:  # noqa: BLE001 - distributed raises what the address parser or the socket gives
+        detail = f"{type(e).__name__}: {e}" if str(e) else type(e).__name__
+        raise ValueError(f"scheduler = {scheduler!r}: no Dask scheduler answers there ({detail})") from None
+
+
 def _fly_batch(scenario: Scenario, todo: List[int], log: Path, done: Dict[int, Dict[str, Any]], workers: int,
                scheduler: Optional[str], progress: bool, out: Path, missions: int) -> None:
     """Fly the missions `todo`, recording each as it finishes. On the first Ctrl-C no new mission
@@ -388,7 +398,7 @@ def _fly_batch(scenario: Scenario, todo: List[int], log: Path, done: Dict[int, D
             if todo and scheduler is not None:
                 from distributed import Client, as_completed
 
-                with Client(scheduler) as client:
+                with _connect(Client, scheduler) as client:
                     futures = [client.submit(_one_mission, text, k, *where, pure=False) for k in todo]
                     try:
                         for future in _progress(as_completed(futures), len(futures), progress):

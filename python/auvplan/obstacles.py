@@ -25,7 +25,7 @@ from typing import Any, List, Optional, Sequence, Union
 import numpy as np
 
 from . import _core
-from ._geojson import feature_collection
+from ._geojson import feature_collection, features, number_property, text_property
 from .frame import LocalFrame
 
 DEPTH_VARIABLES = ("depth", "h", "deptho", "bathymetry", "bathy", "topo", "z")
@@ -33,19 +33,10 @@ DEPTH_STANDARD_NAMES = ("sea_floor_depth_below_geoid", "sea_floor_depth_below_se
                         "sea_floor_depth_below_mean_sea_level", "sea_floor_depth")
 
 
-def _number(props: dict, key: str, default: float, where: str) -> float:
-    value = props.get(key, default)
-    if value is None:
-        return default
-    if isinstance(value, bool) or not isinstance(value, (int, float)) or math.isnan(value):
-        raise ValueError(f"{where}.properties.{key} = {value!r}: must be a number of metres")
-    return float(value)
-
-
 def _ring(coords: Any, frame: Optional[LocalFrame], where: str) -> np.ndarray:
     try:
         ring = np.asarray(coords, float)
-    except (TypeError, ValueError):
+    except (TypeError, ValueError, OverflowError):  # OverflowError: an int past the largest double
         raise ValueError(f"{where}: a ring must be a list of [x, y] positions") from None
     if ring.ndim != 2 or ring.shape[1] < 2 or len(ring) < 3:
         raise ValueError(f"{where}: a ring needs at least 3 positions of [x, y], got shape {ring.shape}")
@@ -64,19 +55,16 @@ def zones_from_geojson(data: Union[str, Path, dict], frame: Optional[LocalFrame]
     """The no-go zones of a GeoJSON FeatureCollection (see the module's description)."""
     data = feature_collection(data, "obstacles")
     zones = []
-    for k, feature in enumerate(data["features"]):
+    for k, kind, geometry, props in features(data, "obstacles"):
         where = f"obstacles.features[{k}]"
-        geometry = (feature or {}).get("geometry") or {}
-        props = (feature or {}).get("properties") or {}
-        kind = geometry.get("type")
         if kind not in ("Polygon", "MultiPolygon"):
             continue  # points and lines are not areas
         polygons = [geometry.get("coordinates")] if kind == "Polygon" else geometry.get("coordinates")
         if not isinstance(polygons, list):
             raise ValueError(f"{where}.geometry: coordinates must be a list")
-        name = str(props.get("name", f"zone {k}"))
-        lo = _number(props, "min_depth", -math.inf, where)
-        hi = _number(props, "max_depth", math.inf, where)
+        name = text_property(props, "name", f"zone {k}", where)
+        lo = number_property(props, "min_depth", -math.inf, where, "a number of metres")
+        hi = number_property(props, "max_depth", math.inf, where, "a number of metres")
         if not hi >= lo:
             raise ValueError(f"{where}.properties: max_depth = {hi} is shallower than min_depth = {lo}")
         for p, polygon in enumerate(polygons):

@@ -106,7 +106,7 @@ class Scenario:
         for name in ("n_nodes", "k_nearest", "n_vortices", "grid", "seed"):
             value = getattr(self, name)
             if isinstance(value, bool) or not isinstance(value, int):
-                raise ValueError(f"{name} = {value!r}: must be an integer")
+                raise ValueError(f"{name} = {_options.shown(value)}: must be an integer")
         # Bounds keep a typo from exhausting the machine (a graph's rows of fastest times grow
         # with n_nodes², a sampled field with grid²).
         for name, low, high in (("n_nodes", 2, 100_000), ("grid", 2, 2_000), ("n_vortices", 1, 10_000),
@@ -117,13 +117,13 @@ class Scenario:
         for name in ("extent_x", "extent_y", "extent_z", "radius_min", "radius_max", "speed_knots", "battery_time"):
             value = getattr(self, name)
             if isinstance(value, bool) or not isinstance(value, (int, float)) or not (math.isfinite(value) and value > 0):
-                raise ValueError(f"{name} = {value!r}: must be positive and finite")
+                raise ValueError(f"{name} = {_options.shown(value)}: must be positive and finite")
         if self.radius_max < self.radius_min:
             raise ValueError(f"radius_max = {self.radius_max}: must be at least radius_min = {self.radius_min}")
         for name in ("peak_speed_ratio", "forecast_error"):
             value = getattr(self, name)
             if isinstance(value, bool) or not isinstance(value, (int, float)) or not (math.isfinite(value) and value >= 0):
-                raise ValueError(f"{name} = {value!r}: must be non-negative and finite")
+                raise ValueError(f"{name} = {_options.shown(value)}: must be non-negative and finite")
         if self.policy not in ("paper", "reserve"):
             raise ValueError(f"policy = {self.policy!r}: must be 'paper' or 'reserve'")
         _options.seed_value(self.seed)
@@ -131,19 +131,19 @@ class Scenario:
                      "currents_grid", "currents_depths", "currents_s_level", "currents_time_origin",
                      "currents_out_of_domain", "currents_components", "currents_window"):
             if not isinstance(getattr(self, name), str):
-                raise ValueError(f"{name} = {getattr(self, name)!r}: must be a string")
+                raise ValueError(f"{name} = {_options.shown(getattr(self, name))}: must be a string")
         for name in ("obstacles", "bathymetry"):
             if not isinstance(getattr(self, name), str):
-                raise ValueError(f"{name} = {getattr(self, name)!r}: must be a string")
+                raise ValueError(f"{name} = {_options.shown(getattr(self, name))}: must be a string")
         for name in ("currents_resolution", "currents_margin", "min_altitude", "max_depth"):
             value = getattr(self, name)
             if isinstance(value, bool) or not isinstance(value, (int, float)) or not (math.isfinite(value) and value >= 0):
-                raise ValueError(f"{name} = {value!r}: must be non-negative and finite")
+                raise ValueError(f"{name} = {_options.shown(value)}: must be non-negative and finite")
         for name, known in (("currents_out_of_domain", ("error", "clamp", "zero")),
                             ("currents_components", ("auto", "east_north", "grid")),
                             ("currents_window", ("auto", "all"))):
             if getattr(self, name) not in known:
-                raise ValueError(f"{name} = {getattr(self, name)!r}: must be one of {list(known)}")
+                raise ValueError(f"{name} = {_options.shown(getattr(self, name))}: must be one of {list(known)}")
         self._reader_options()  # checks depths, s_level and time_origin
         if self.origin:
             self._origin()
@@ -387,6 +387,8 @@ class Scenario:
             data = tomllib.loads(text)
         except tomllib.TOMLDecodeError as e:
             raise ValueError(f"scenario: not valid TOML ({e})") from None
+        except RecursionError:  # arrays or tables nested thousands deep: no scenario has them
+            raise ValueError("scenario: not a scenario (values nested too deeply)") from None
         table = data.get("scenario")
         if not isinstance(table, dict):
             raise ValueError("scenario: the file needs a [scenario] table")
@@ -398,10 +400,10 @@ class Scenario:
         for name, value in table.items():
             default = getattr(s, name)
             if isinstance(default, float) and isinstance(value, int) and not isinstance(value, bool):
-                value = float(value)
+                value = _options.coerce(f"scenario.{name}", value, "float")
             if type(value) is not type(default):
                 kind = {int: "an integer", float: "a number", str: "a string"}[type(default)]
-                raise ValueError(f"scenario.{name} = {value!r}: must be {kind}")
+                raise ValueError(f"scenario.{name} = {_options.shown(value)}: must be {kind}")
             setattr(s, name, value)
         s.validate()
         return s

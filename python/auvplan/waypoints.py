@@ -22,7 +22,7 @@ from typing import Any, Dict, List, Optional, Sequence, Tuple, Union
 import numpy as np
 
 from . import _core
-from ._geojson import feature_collection
+from ._geojson import feature_collection, features, is_number, number_property, text_property
 from .frame import LocalFrame, centre
 
 
@@ -137,10 +137,17 @@ def _frame(origin: Optional[Tuple[float, float]], lon: np.ndarray, lat: np.ndarr
 
 
 def _numbers(values: List[Any], label: str, source: str) -> np.ndarray:
-    try:
-        return np.array([float(v) for v in values], float)
-    except (TypeError, ValueError):
-        raise ValueError(f"{source}: column {label!r} holds a value that is not a number") from None
+    """A column as numbers; an error names the row and the column, not the value (an error quotes no
+    more of a data file than its column names)."""
+    out = np.empty(len(values))
+    for k, v in enumerate(values):
+        if v is None:  # csv.DictReader's filler for a row shorter than the header
+            raise ValueError(f"{source}: row {k + 1} has no {label!r} value (fewer fields than the header)")
+        try:
+            out[k] = float(v)
+        except (TypeError, ValueError):
+            raise ValueError(f"{source}: row {k + 1}, column {label!r}: not a number") from None
+    return out
 
 
 def from_csv(path: Union[str, Path], *, origin: Optional[Tuple[float, float]] = None, k_nearest: int = 4,
@@ -176,7 +183,8 @@ def from_csv(path: Union[str, Path], *, origin: Optional[Tuple[float, float]] = 
     zname = "depth" if "depth" in columns else ("z" if "z" in columns else None)
     depth = _numbers(col(zname), zname, source) if zname else np.zeros(len(rows))
     scores = _numbers(col("score"), "score", source) if "score" in columns else np.ones(len(rows))
-    names = [r[columns["name"]].strip() for r in rows] if "name" in columns else [str(k) for k in range(len(rows))]
+    names = [(r[columns["name"]] or "").strip() or str(k) for k, r in enumerate(rows)] if "name" in columns \
+        else [str(k) for k in range(len(rows))]
     return _build(xy, depth, scores, names, edges, k_nearest, frame, source)
 
 
@@ -186,33 +194,32 @@ def from_geojson(path_or_data: Union[str, Path, Dict[str, Any]], *, origin: Opti
     source = f"waypoints = {str(path_or_data)!r}" if isinstance(path_or_data, (str, Path)) else "waypoints"
     data = feature_collection(path_or_data, "waypoints")
     points, lines = [], []
-    for k, feature in enumerate(data["features"]):
-        geometry = feature.get("geometry") if isinstance(feature, dict) else None
-        if not isinstance(geometry, dict):
-            raise ValueError(f"{source}: features[{k}] has no geometry")
+    position = lambda c: isinstance(c, list) and len(c) in (2, 3) and all(is_number(v) for v in c)
+    for k, kind, geometry, props in features(data, "waypoints"):
         coords = geometry.get("coordinates")
-        kind = geometry.get("type")
-        ok = lambda c: isinstance(c, list) and len(c) in (2, 3) and all(
-            isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v) for v in c)
         if kind == "Point":
-            if not ok(coords):
-                raise ValueError(f"{source}: features[{k}] has bad coordinates {coords!r}")
-            points.append((coords, feature.get("properties") or {}))
+            if not position(coords):
+                raise ValueError(f"{source}: features[{k}]: a Point's coordinates must be [lon, lat] or "
+                                 "[lon, lat, height] in finite numbers")
+            where = f"waypoints.features[{k}]"
+            depth = number_property(props, "depth", -coords[2] if len(coords) == 3 else 0.0, where, "a depth in metres")
+            score = number_property(props, "score", 1.0, where, "a number")
+            points.append((coords, depth, score, text_property(props, "name", str(len(points)), where)))
         elif kind == "LineString":
-            if not (isinstance(coords, list) and len(coords) == 2 and all(ok(c) for c in coords)):
+            if not (isinstance(coords, list) and len(coords) == 2 and all(position(c) for c in coords)):
                 raise ValueError(f"{source}: features[{k}]: an edge is a LineString of two positions")
             lines.append(coords)
     if not points:
         raise ValueError(f"{source}: no Point features (waypoints)")
-    lon = np.array([c[0] for c, _ in points], float)
-    lat = np.array([c[1] for c, _ in points], float)
+    lon = np.array([p[0][0] for p in points], float)
+    lat = np.array([p[0][1] for p in points], float)
     if not (np.all(np.abs(lat) <= 90) and np.all(np.abs(lon) <= 360)):
         raise ValueError(f"{source}: lat must lie within ±90 and lon within ±360 degrees")
     frame = _frame(origin, lon, lat)
     xy = np.column_stack(frame.to_xy(lon, lat))
-    depth = np.array([float(p.get("depth", -c[2] if len(c) == 3 else 0.0)) for c, p in points])
-    scores = np.array([float(p.get("score", 1.0)) for _, p in points])
-    names = [str(p.get("name", k)) for k, (_, p) in enumerate(points)]
+    depth = np.array([p[1] for p in points])
+    scores = np.array([p[2] for p in points])
+    names = [p[3] for p in points]
     edges = None
     if lines:
         edges = []

@@ -164,7 +164,38 @@ CASES = [
      r"grid_cells = 1000000: must lie in \[4, 4096\]"),
     ("M63", "a population of a billion", lambda t: ap.minimize(lambda x: 0.0, [[0, 1]], population=10**9),
      r"population = 1000000000: must lie in \[2, 100000\]"),
+    ("M64", "a waypoints CSV row shorter than its header",
+     lambda t: (Path(t) / "w.csv").write_text("name,x,y\na,0,0\nb,100\n") and ap.waypoints.from_csv(Path(t) / "w.csv"),
+     r"row 2 has no 'y' value \(fewer fields than the header\)"),
+    ("M65", "a GeoJSON property of the wrong type (the error names the type, not the value)",
+     lambda t: ap.waypoints.from_geojson(_points({"score": ["secret"]})),
+     r"features\[0\].properties.score: must be a number, not an array$"),
+    ("M66", "GeoJSON properties that are not an object", lambda t: ap.waypoints.from_geojson(_points("high")),
+     r"features\[0\].properties: must be an object, not str"),
+    ("M67", "a number past the largest double (an int of 400 digits)",
+     lambda t: ap.plan_route(_graph(), 0, 9, 10**400, V), r"budget = 10{59}\.\.\.: must be a number$"),
+    ("M68", "a scenario number past the largest double",
+     lambda t: _toml(t, "[scenario]\nbattery_time = 1" + "0" * 400 + "\n"), r"scenario.battery_time = .*: must be a number"),
+    ("M69", "TOML nested 100 000 deep", lambda t: _toml(t, "[scenario]\nseed = " + "[" * 10**5 + "]" * 10**5 + "\n"),
+     "nested too deeply"),
+    ("M70", "JSON nested 100 000 deep",
+     lambda t: (Path(t) / "w.json").write_text("[" * 10**5 + "]" * 10**5) and ap.waypoints.from_geojson(Path(t) / "w.json"),
+     "nested too deeply"),
+    ("M71", "current data with a time axis of length 0",
+     lambda t: ap.currents.from_dataset(_xr().Dataset(
+         {"u": (("time", "y", "x"), np.zeros((0, 2, 2))), "v": (("time", "y", "x"), np.zeros((0, 2, 2)))},
+         coords={"time": ("time", np.zeros(0)), "x": [0.0, 1.0], "y": [0.0, 1.0]})),
+     r"'u' has no values along 'time' \(the axis has length 0\)"),
+    ("M72", "a Dask scheduler address that no scheduler answers",
+     lambda t: ap.experiment.batch(ap.Scenario(n_nodes=10), 1, Path(t) / "b", scheduler="nonsense"),
+     "scheduler = 'nonsense': no Dask scheduler answers there"),
 ]
+
+
+def _points(properties):
+    point = lambda lon: {"type": "Feature", "geometry": {"type": "Point", "coordinates": [lon, 0.0]},
+                         "properties": properties}
+    return {"type": "FeatureCollection", "features": [point(0.0), point(0.01)]}
 
 
 def _lonlat():

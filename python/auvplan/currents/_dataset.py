@@ -110,6 +110,9 @@ def _lead_dims(ds, var, horizontal: Sequence[str], time_origin, depth_range, tim
     s_dim, t seconds, z depths, the selection made, to make on its partner too)."""
     t_dim = z_dim = s_dim = None
     selection = {}
+    for d in var.dims:  # an empty axis (a file cut to no times, say) has nothing to read
+        if var.sizes[d] == 0:
+            raise ValueError(f"data: {var.name!r} has no values along {d!r} (the axis has length 0)")
     for d in [d for d in var.dims if d not in horizontal]:
         coord = ds[d] if d in ds.variables else None
         kind = classify(d, coord) if coord is not None else classify(d, None)
