@@ -58,13 +58,10 @@ def _batch(args: argparse.Namespace) -> int:
     from .experiment import BatchInterrupted, batch
     from .scenario import Scenario
 
+    scenario = Scenario.load(args.scenario, allow_outside=args.allow_outside)  # a ValueError: main's exit 2
     try:
-        scenario = Scenario.load(args.scenario, allow_outside=args.allow_outside)
         data = batch(scenario, args.missions, args.out, workers=args.workers, scheduler=args.scheduler,
                      progress=not args.no_progress)
-    except ValueError as e:
-        print(f"auvplan batch: {e}", file=sys.stderr)
-        return 2
     except BatchInterrupted as e:
         print(f"auvplan batch: {e}", file=sys.stderr)
         return 130
@@ -109,15 +106,11 @@ def _mission(args: argparse.Namespace) -> int:
         if existing and not args.force:
             print(f"auvplan mission: {existing[0]} exists; choose another --out or pass --force", file=sys.stderr)
             return 2
-    try:
-        scenario = (Scenario.load(args.scenario, allow_outside=args.allow_outside) if args.scenario is not None
-                    else Scenario.paper(args.seed))
-        report = run_mission(scenario, seed=args.seed)
-        frame = scenario.frame()
-        graph = scenario.graph() if frame is not None and target is not None else None
-    except ValueError as e:
-        print(f"auvplan mission: {e}", file=sys.stderr)
-        return 2
+    scenario = (Scenario.load(args.scenario, allow_outside=args.allow_outside) if args.scenario is not None
+                else Scenario.paper(args.seed))
+    report = run_mission(scenario, seed=args.seed)
+    frame = scenario.frame()
+    graph = scenario.graph() if frame is not None and target is not None else None
     print(legs_table(report))
     data = report_to_dict(report)
     if target is not None:

@@ -365,13 +365,41 @@ def _sigterm_as_interrupt():
 
 
 def _connect(client_type: Any, scheduler: str) -> Any:
-    """A Dask client of the scheduler, or a ValueError naming it (not the OSError of a timeout,
-    nor the AssertionError distributed raises for a port past 65535)."""
-    try:
-        return client_type(scheduler, timeout="10s")
-    except Exception as e:  # noqa: BLE001 - distributed raises what the address parser or the socket gives
-        detail = f"{type(e).__name__}: {e}" if str(e) else type(e).__name__
-        raise ValueError(f"scheduler = {scheduler!r}: no Dask scheduler answers there ({detail})") from None
+    """A Dask client of the scheduler, or a ValueError naming it. The scheduler is asked who it is
+    first, within 10 s: a Client() that meets a peer which accepts but never answers hangs past its
+    own timeout, and one that fails to start can leave itself as dask's global scheduler."""
+    import asyncio
+    import threading
+
+    from distributed.comm import connect
+
+    def refused(e: BaseException) -> ValueError:
+        detail = f"{type(e).__name__}: {e}" if str(e) else "no answer in 10 s"
+        return ValueError(f"scheduler = {scheduler!r}: no Dask scheduler answers there ({detail})")
+
+    async def identity() -> Any:
+        comm = await connect(scheduler, timeout=10)
+        try:
+            await comm.write({"op": "identity"})
+            return await comm.read()
+        finally:
+            comm.abort()
+
+    answer: Dict[str, Any] = {}
+
+    def ask() -> None:  # in a thread of its own: the caller may be inside an event loop (Jupyter)
+        try:
+            answer["identity"] = asyncio.run(asyncio.wait_for(identity(), 10))
+        except Exception as e:  # noqa: BLE001 - the parser's ValueError, OSError, TimeoutError, ...
+            answer["error"] = e
+
+    thread = threading.Thread(target=ask, name="auvplan-dask-probe", daemon=True)
+    thread.start()
+    thread.join(30.0)
+    who = answer.get("identity")
+    if not (isinstance(who, dict) and who.get("type") == "Scheduler"):
+        raise refused(answer.get("error") or RuntimeError(f"answered as {who!r:.60}")) from None
+    return client_type(scheduler, timeout="10s")
 
 
 def _fly_batch(scenario: Scenario, todo: List[int], log: Path, done: Dict[int, Dict[str, Any]], workers: int,

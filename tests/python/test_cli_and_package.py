@@ -132,5 +132,6 @@ def test_the_cli_reports_every_error_in_one_line_and_a_status(tmp_path, capsys):
     assert main(["mission", str(deep)]) == 2
     err = capsys.readouterr().err
     assert err.startswith("auvplan mission: ") and "Traceback" not in err and err.count("\n") == 1
-    with pytest.raises(RecursionError):  # --debug: the traceback, for a bug report
+    assert "nested too deeply" in err
+    with pytest.raises(ValueError, match="nested too deeply"):  # --debug: the traceback, for a bug report
         main(["--debug", "mission", str(deep)])
