@@ -142,6 +142,17 @@ void MissionSupervisor::finish(MissionStatus status, const std::string& message)
     report_.status = status;
     report_.message = message;
     finished_ = true;
+    // A leg flown on a path that breaks the vehicle's limits (a dive steeper than pitch_max, a turn
+    // tighter than yaw_rate_max) was flown faster than the vehicle can: say so, once, in the report.
+    int broken = 0;
+    const LegRecord* first = nullptr;
+    for (const LegRecord& leg : report_.legs)
+        if (leg.path_status == LocalPathStatus::LimitsViolated && broken++ == 0) first = &leg;
+    if (first != nullptr)
+        report_.warnings.push_back(std::to_string(broken) + " of " + std::to_string(report_.legs.size()) +
+                                   " legs were flown on paths that break the vehicle's limits (their path_status "
+                                   "is 'limits_violated'; their times are shorter than the vehicle can fly); the "
+                                   "first, " + std::to_string(first->from) + " -> " + std::to_string(first->to));
 }
 
 const LocalPath& MissionSupervisor::plan_next_leg() {

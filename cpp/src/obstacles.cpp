@@ -94,7 +94,8 @@ bool Obstacles::crossed(const Eigen::Vector3d& a, const Eigen::Vector3d& b) cons
     // Depth limit: the ends suffice (depth is linear). The seabed: every quarter of its spacing.
     if (seabed_) {
         const double length = (b - a).head<2>().norm();
-        const int n = std::max(1, static_cast<int>(std::ceil(4.0 * length / seabed_->resolution())));
+        // (at most 2^24 points: a segment of 4 million seabed cells, longer than any on Earth)
+        const int n = detail::pieces_along(length, seabed_->resolution() / 4.0, 1, 1 << 24);
         for (int k = 1; k < n; ++k)
             if (blocked(a + (b - a) * (static_cast<double>(k) / n))) return true;
     }

@@ -10,12 +10,26 @@
 #include "auvplan/detail/check.hpp"
 #include "auvplan/detail/random.hpp"
 #include "auvplan/obstacles.hpp"
+#include "auvplan/units.hpp"
 #include "auvplan/reference_planner.hpp"
 #include "route_search.hpp"
 
 namespace auvplan {
 
 namespace {
+/// Where an edge's straight line is priced: every 100 m, at least 8 points, and at most 20 000 (an
+/// edge of 2 000 km; a longer one is read at 1/20 000 of its length, so that the memory and time of
+/// an edge do not grow with its length: a 1e10 m graph took 6 GB).
+int edge_samples(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+    return detail::pieces_along((b - a).norm(), 100.0, 8, 20000);
+}
+
+/// The least time to change depth from a to b under the pitch limit (0 without one).
+double climb_time(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Vehicle& vehicle) {
+    if (!(vehicle.pitch_max < units::kPi / 2)) return 0.0;
+    return std::abs(b.z() - a.z()) / (vehicle.speed * std::sin(vehicle.pitch_max));
+}
+
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 /// Priority vectors over the nodes a route can reach, decoded into walks (and improved by local
@@ -101,7 +115,7 @@ Eigen::MatrixX2d expected_edge_times(const OperatingGraph& graph, const Vehicle&
         if (model == CostModel::Paper) {
             times(k, 0) = times(k, 1) = (b - a).norm() / vehicle.speed + delay;
         } else {
-            const int samples = std::max(8, static_cast<int>(std::ceil((b - a).norm() / 100.0)));  // every 100 m
+            const int samples = edge_samples(a, b);
             times(k, 0) = straight_leg_time(a, b, *field, vehicle.speed, 0.0, samples) + delay;
             times(k, 1) = straight_leg_time(b, a, *field, vehicle.speed, 0.0, samples) + delay;
             // Land, obstacles or a current the vehicle cannot beat across the straight line: the
@@ -110,6 +124,13 @@ Eigen::MatrixX2d expected_edge_times(const OperatingGraph& graph, const Vehicle&
             // impossible. An edge with no way round stays infinite.
             if (!std::isfinite(times(k, 0))) times(k, 0) = detour_time(a, b, *field, vehicle.speed) + delay;
             if (!std::isfinite(times(k, 1))) times(k, 1) = detour_time(b, a, *field, vehicle.speed) + delay;
+            // An edge steeper than the pitch limit cannot be flown straight: the vehicle climbs or
+            // dives at most speed * sin(pitch_max) (currents are horizontal), so the depth change
+            // alone takes this long. On dense graphs (neighbours 100 m apart, 70 m of depth apart)
+            // the straight time was a third of the flown one and missions ran out of battery.
+            const double climb = climb_time(a, b, vehicle) + delay;
+            times(k, 0) = std::max(times(k, 0), climb);
+            times(k, 1) = std::max(times(k, 1), climb);
         }
     }
     return times;
@@ -137,7 +158,7 @@ std::string drop_reason(const OperatingGraph& graph, int from, int to, const Veh
     for (const auto& [node, p] : {std::pair{from, a}, std::pair{to, b}})
         if (!field->sample(p.x(), p.y(), p.z(), 0.0).allFinite())
             return "node " + std::to_string(node) + " at " + at_text(p) + " is not in the water: " + no_water_reason(*field, p);
-    const int n = std::max(8, static_cast<int>(std::ceil((b - a).norm() / 100.0)));
+    const int n = edge_samples(a, b);
     Eigen::Vector3d previous = a;
     for (int k = 1; k <= n; ++k) {
         const Eigen::Vector3d p = a + (b - a) * (static_cast<double>(k) / n);

@@ -73,6 +73,33 @@ TEST(Mission, PaperMissionCompletesWithinTheBattery) {
     EXPECT_NEAR(r.mission_cost, route_time_fit_cost(r.route_time, 7200.0) + r.compute_time, 1e-9);
 }
 
+TEST(Mission, LegsFlownOnPathsThatBreakTheLimitsAreReported) {
+    // A chain of steep short legs (60 m across, 45 m down: 37 degrees under a 20 degree pitch
+    // limit) beside gentle ones. Whatever the local planner manages, the report says exactly how
+    // many legs were flown on paths that break the limits.
+    Eigen::MatrixX3d nodes(5, 3);
+    nodes << 0.0, 0.0, 5.0, 60.0, 0.0, 50.0, 120.0, 0.0, 5.0, 1120.0, 0.0, 20.0, 2120.0, 0.0, 5.0;
+    Eigen::MatrixX2i edges(4, 2);
+    edges << 0, 1, 1, 2, 2, 3, 3, 4;
+    const OperatingGraph g(nodes, edges);
+    const UniformCurrentField still(0.0, 0.0);
+    MissionSupervisor supervisor(g, still, Vehicle::paper(), 7200.0, 0, 4, quick());
+    const MissionReport r = supervisor.run(still);
+    ASSERT_EQ(r.status, MissionStatus::Completed) << r.message;
+    int broken = 0;
+    for (const LegRecord& leg : r.legs) broken += leg.path_status == LocalPathStatus::LimitsViolated;
+    int warned = 0;
+    for (const std::string& w : r.warnings)
+        if (w.find("break the vehicle's limits") != std::string::npos) {
+            ++warned;
+            EXPECT_EQ(w.rfind(std::to_string(broken) + " of " + std::to_string(r.legs.size()) + " legs", 0), 0u) << w;
+        }
+    EXPECT_EQ(warned, broken > 0 ? 1 : 0);
+    // The steep legs' expected times are their depth change at the pitch limit, not the straight line.
+    const double climb = 45.0 / (Vehicle::paper().speed * std::sin(Vehicle::paper().pitch_max));
+    EXPECT_NEAR(r.legs[0].expected_time, climb, 1e-9);
+}
+
 TEST(Mission, ARerouteNeedsAnOverrunBeyondTheTolerance) {
     // 0.00001 s over a leg's expected time changes no plan; 5 s over does re-plan; a report
     // between legs says the mission is in progress.

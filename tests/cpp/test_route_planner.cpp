@@ -315,6 +315,28 @@ TEST(RoutePlanner, PhysicalEdgeTimesDependOnDirection) {
     EXPECT_GT(differ, 0);
 }
 
+TEST(RoutePlanner, AnEdgeSteeperThanThePitchLimitTakesItsDepthChange) {
+    // 100 m across and 70 m down (35 degrees) under a 20 degree pitch limit: the vehicle descends at
+    // most V sin 20 degrees, so in still water the edge takes 70 / (V sin 20) however it is flown
+    // (the straight 122 m would take a third less). A gentle edge keeps its straight time.
+    Eigen::MatrixX3d nodes(3, 3);
+    nodes << 0.0, 0.0, 0.0, 100.0, 0.0, 70.0, 2100.0, 0.0, 80.0;
+    Eigen::MatrixX2i edges(2, 2);
+    edges << 0, 1, 1, 2;
+    const OperatingGraph g(nodes, edges);
+    const Vehicle v = Vehicle::paper();
+    const UniformCurrentField still(0.0, 0.0);
+    const Eigen::MatrixX2d t = expected_edge_times(g, v, CostModel::Physical, &still);
+    const double climb = 70.0 / (v.speed * std::sin(v.pitch_max));
+    EXPECT_NEAR(t(0, 0), climb, 1e-9);
+    EXPECT_NEAR(t(0, 1), climb, 1e-9);
+    EXPECT_GT(climb, 1.4 * std::hypot(100.0, 70.0) / v.speed);
+    EXPECT_NEAR(t(1, 0), std::hypot(2000.0, 10.0) / v.speed, 1e-6);
+    // Without a pitch limit the straight line serves.
+    const Eigen::MatrixX2d free = expected_edge_times(g, Vehicle::unconstrained(v.speed), CostModel::Physical, &still);
+    EXPECT_NEAR(free(0, 0), std::hypot(100.0, 70.0) / v.speed, 1e-6);
+}
+
 TEST(RoutePlanner, AnEdgeAcrossACurrentBarrierTakesTheWayRound) {
     // Three strong vortices (peak 1.2-2 times the vehicle speed) across the straight line: the
     // straight leg cannot be flown, the way round can, and the edge gets its time (not inf);

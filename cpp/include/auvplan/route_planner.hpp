@@ -36,7 +36,8 @@ double route_time_fit_cost(double route_time, double battery_time);
 /// paper: l_ij / V + δ_ij; physical: the straight leg's time through the field (t_ij != t_ji,
 /// inf where the current beats the vehicle) + δ_ij; an edge whose straight line is blocked (land,
 /// obstacles, a current the vehicle cannot beat) gets the time of the way around (a lattice
-/// search), inf when there is none. delays (m) may be empty (no delay).
+/// search), inf when there is none; an edge steeper than the vehicle's pitch limit at least
+/// |Δz| / (V sin θ_max), the time its depth change takes. delays (m) may be empty (no delay).
 Eigen::MatrixX2d expected_edge_times(const OperatingGraph& graph, const Vehicle& vehicle, CostModel model,
                                      const CurrentField* field = nullptr, const Eigen::VectorXd& delays = {});
 

@@ -40,4 +40,12 @@ inline void require_non_negative(std::string_view name, double value) {
     if (!(value >= 0.0) || !std::isfinite(value)) fail_argument(std::string(name), value, "must be non-negative and finite");
 }
 
+/// Equal pieces of `length` none longer than `spacing`, clamped to [lo, hi] in floating point (a
+/// length of 1e12 m or inf must neither overflow the int nor ask for memory in proportion to it).
+inline int pieces_along(double length, double spacing, int lo, int hi) {
+    const double n = std::ceil(length / spacing);
+    if (!(n >= lo)) return lo;  // NaN included
+    return n >= hi ? hi : static_cast<int>(n);
+}
+
 }  // namespace auvplan::detail
