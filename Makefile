@@ -13,7 +13,7 @@ DEB_PACKAGES := g++ libeigen3-dev libnlopt-cxx-dev libgtest-dev
 PY_TOOLS := numpy pytest hypothesis matplotlib "dask[distributed]" xarray pyproj scipy netCDF4 "scikit-build-core>=0.10" "pybind11>=2.12" cmake ninja
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
-.PHONY: test deps venv cpp cpp-test sanitize python python-test bench reproduce clean
+.PHONY: test deps venv cpp cpp-test sanitize tsan python python-test bench reproduce clean
 
 test: cpp-test python-test
 
@@ -51,6 +51,16 @@ sanitize: deps venv
 	$(VENV)/bin/cmake --build $(SANITIZE_BUILD) -j $(JOBS)
 	cd $(SANITIZE_BUILD) && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
 	  ctest -j $(JOBS) --output-on-failure -E '^cmake_export'
+
+# The thread test (tests/cpp/test_threads.cpp: eight threads sharing graphs, fields and obstacles)
+# built with ThreadSanitizer; any data race fails it (CI runs it after sanitize).
+TSAN_BUILD ?= build/tsan
+tsan: deps venv
+	$(VENV)/bin/cmake -S . -B $(TSAN_BUILD) -G Ninja -DCMAKE_MAKE_PROGRAM=$(abspath $(VENV))/bin/ninja \
+	  -DCMAKE_BUILD_TYPE=RelWithDebInfo -DAUVPLAN_SANITIZE_THREAD=ON -DAUVPLAN_BUILD_TESTS=ON \
+	  -DAUVPLAN_BUILD_EXAMPLES=OFF -DAUVPLAN_BUILD_BENCHMARKS=OFF
+	$(VENV)/bin/cmake --build $(TSAN_BUILD) -j $(JOBS) --target test_threads
+	TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1 $(TSAN_BUILD)/tests/cpp/test_threads
 
 python: deps venv
 	PATH=$(abspath $(VENV))/bin:$$PATH $(VENV)/bin/python -m pip install -q --no-build-isolation .

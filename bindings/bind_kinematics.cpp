@@ -57,7 +57,7 @@ void bind_kinematics(py::module_& m) {
     const PathCostOptions d;
     m.def(
         "evaluate_path",
-        [](py::object points, const CurrentField& field, const Vehicle& vehicle, const std::string& cost_model,
+        [](py::object points, const CurrentField& field, Vehicle vehicle, const std::string& cost_model,
            py::object start_time, py::object weight_surge, py::object weight_sway, py::object weight_pitch,
            py::object weight_yaw_rate, py::object weight_crab, py::object weight_current) {
             const Eigen::MatrixX3d p = to_matrix(points, "points", 3);

@@ -31,8 +31,8 @@ void bind_local_planner(py::module_& m) {
 
     py::class_<LocalPathProblem>(m, "LocalPathProblem",
                                  "One leg's control-point problem (leg frame), for use with any optimiser")
-        .def(py::init([](py::object start, py::object goal, const CurrentField& field, const Vehicle& vehicle,
-                         const LocalPathProblemOptions& options) {
+        .def(py::init([](py::object start, py::object goal, const CurrentField& field, Vehicle vehicle,
+                         LocalPathProblemOptions options) {
                  return LocalPathProblem(to_vector(start, "start", 3), to_vector(goal, "goal", 3), field, vehicle,
                                          options);
              }),
@@ -139,8 +139,8 @@ void bind_local_planner(py::module_& m) {
 
     m.def(
         "_plan_local_path",
-        [](py::object start, py::object goal, const CurrentField& field, const Vehicle& vehicle,
-           const LocalPathOptions& options) {
+        [](py::object start, py::object goal, const CurrentField& field, Vehicle vehicle,
+           LocalPathOptions options) {
             const Eigen::Vector3d a = to_vector(start, "start", 3), b = to_vector(goal, "goal", 3);
             py::gil_scoped_release release;
             return plan_local_path(a, b, field, vehicle, options);

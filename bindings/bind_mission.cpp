@@ -107,8 +107,8 @@ void bind_mission(py::module_& m) {
     py::class_<MissionSupervisor>(m, "MissionSupervisor",
                                   "Plans a route, plans and flies its legs, re-routes when a leg runs late. One "
                                   "thread at a time: a call while another thread is inside one raises AuvplanError.")
-        .def(py::init([](const OperatingGraph& graph, const CurrentField& field, const Vehicle& vehicle,
-                         py::object battery_time, py::object start, py::object target, const MissionOptions& options) {
+        .def(py::init([](const OperatingGraph& graph, const CurrentField& field, Vehicle vehicle,
+                         py::object battery_time, py::object start, py::object target, MissionOptions options) {
                  const double battery = to_double(battery_time, "battery_time");
                  const int s = to_int(start, "start"), t = to_int(target, "target");
                  py::gil_scoped_release release;

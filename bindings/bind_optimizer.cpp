@@ -138,7 +138,7 @@ void bind_optimizer(py::module_& m) {
 
     m.def(
         "_minimize",
-        [](py::object objective, py::object bounds, const std::string& solver, const SolverSettings& settings) {
+        [](py::object objective, py::object bounds, const std::string& solver, SolverSettings settings) {
             const Eigen::MatrixXd b = to_matrix(bounds, "bounds", 2);
             if (b.rows() < 1) bad("bounds", bounds, "needs at least one row (lower, upper)");
             const Eigen::VectorXd lower = b.col(0), upper = b.col(1);

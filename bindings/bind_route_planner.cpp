@@ -65,7 +65,7 @@ void bind_route_planner(py::module_& m) {
 
     m.def(
         "_plan_route",
-        [](const OperatingGraph& graph, const RouteRequest& request, const RoutePlannerOptions& options) {
+        [](const OperatingGraph& graph, RouteRequest request, RoutePlannerOptions options) {
             py::gil_scoped_release release;
             return plan_route(graph, request, options);
         },
@@ -73,7 +73,7 @@ void bind_route_planner(py::module_& m) {
 
     m.def(
         "expected_edge_times",
-        [](const OperatingGraph& graph, const Vehicle& vehicle, const std::string& cost_model,
+        [](const OperatingGraph& graph, Vehicle vehicle, const std::string& cost_model,
            std::shared_ptr<CurrentField> field, py::object delays) {
             const Eigen::VectorXd d = delays.is_none() ? Eigen::VectorXd() : to_vector(delays, "delays");
             const CostModel model = cost_model_from_string(cost_model);
@@ -100,7 +100,7 @@ void bind_route_planner(py::module_& m) {
 
     m.def(
         "dropped_edges",
-        [](const OperatingGraph& graph, py::object edge_times, const Vehicle& vehicle, std::shared_ptr<CurrentField> field) {
+        [](const OperatingGraph& graph, py::object edge_times, Vehicle vehicle, std::shared_ptr<CurrentField> field) {
             const Eigen::MatrixX2d times = to_matrix(edge_times, "edge_times", 2);
             py::gil_scoped_release release;
             return dropped_edges(graph, times, vehicle, field.get());
@@ -112,7 +112,7 @@ void bind_route_planner(py::module_& m) {
 
     m.def(
         "check_route",
-        [](const OperatingGraph& graph, py::object nodes, const RouteRequest& request) {
+        [](const OperatingGraph& graph, py::object nodes, RouteRequest request) {
             return check_route(graph, request, to_nodes(nodes, "nodes"));
         },
         py::arg("graph"), py::arg("nodes"), py::arg("request"),

@@ -1,7 +1,7 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-set(AUVPLAN_CPP_TESTS bspline current curvilinear_current error graph kinematics local_planner mission obstacles optimizers path_problem reference_planner route_planner units vehicle)
+set(AUVPLAN_CPP_TESTS bspline current curvilinear_current error graph kinematics local_planner mission obstacles optimizers path_problem reference_planner route_planner threads units vehicle)
 foreach(name IN LISTS AUVPLAN_CPP_TESTS)
   add_executable(test_${name} test_${name}.cpp)
   target_link_libraries(test_${name} PRIVATE auvplan::auvplan GTest::gtest GTest::gtest_main)
@@ -10,6 +10,7 @@ foreach(name IN LISTS AUVPLAN_CPP_TESTS)
 endforeach()
 find_package(Threads REQUIRED)
 target_link_libraries(test_optimizers PRIVATE Threads::Threads)
+target_link_libraries(test_threads PRIVATE Threads::Threads)
 
 # A consumer project builds against a staged install through find_package(auvplan).
 set(_stage ${CMAKE_BINARY_DIR}/export_stage)

@@ -119,3 +119,103 @@ def test_one_supervisor_shared_by_eight_threads_refuses_concurrent_calls():
     assert not other
     assert report.status == alone.status and list(report.visited) == list(alone.visited)
     assert refused  # the pokers did meet the running mission
+
+
+def _hammer(call, mutate, threads=8, calls_each=6):
+    """`threads - 1` threads each make `calls_each` calls while the last one keeps mutating the
+    shared arguments; the results, in no particular order."""
+    results, errors = [], []
+    stop = threading.Event()
+
+    def caller():
+        try:
+            for _ in range(calls_each):
+                results.append(call())
+        except Exception as e:  # noqa: BLE001 - reported by the assertion below
+            errors.append(repr(e))
+
+    def mutator():
+        k = 0
+        while not stop.is_set():
+            mutate(k)
+            k += 1
+
+    callers = [threading.Thread(target=caller) for _ in range(threads - 1)]
+    m = threading.Thread(target=mutator)
+    m.start()
+    for t in callers:
+        t.start()
+    for t in callers:
+        t.join()
+    stop.set()
+    m.join()
+    assert not errors
+    return results
+
+
+def test_a_route_request_and_options_changed_by_another_thread_during_calls():
+    # The bound planners copy their option structs before they release the GIL: while one thread
+    # flips the request's budget and edge times and the options' objective, seven others plan;
+    # each route is the one a single thread gets for one of the combinations, nothing crashes.
+    from auvplan import _core
+
+    g = ap.OperatingGraph.random(60, seed=2)
+    request = ap.route.request(g, 0, 59, 9000.0, V, cost_model="paper")
+    times = [np.array(request.edge_times), 1.1 * np.array(request.edge_times)]
+    options = _core.RoutePlannerOptions()
+    options.kicks = 20
+    objectives = [options.objective, "score"]
+
+    def setting(k):
+        request.budget = (9000.0, 7000.0)[k % 2]
+        request.edge_times = times[(k // 2) % 2]
+        options.objective = objectives[(k // 4) % 2]
+
+    expected = set()
+    for k in range(8):
+        setting(k)
+        expected.add(tuple(_core._plan_route(g, request, options).nodes))
+    found = _hammer(lambda: tuple(_core._plan_route(g, request, options).nodes), setting)
+    assert set(found) <= expected
+
+
+def test_local_path_options_changed_by_another_thread_during_calls():
+    from auvplan import _core
+
+    options = _core.LocalPathOptions()
+    options.settings.foa.iterations = 8
+    options.polish_evaluations = 50
+    a, b = np.array([500.0, 500.0, 10.0]), np.array([3500.0, 2500.0, 10.0])
+
+    def setting(k):
+        options.problem.control_points = (6, 8)[k % 2]
+        options.settings.foa.seed = (k // 2) % 2
+
+    expected = set()
+    for k in range(4):
+        setting(k)
+        expected.add(_core._plan_local_path(a, b, FIELD, V, options).travel_time)
+    found = _hammer(lambda: _core._plan_local_path(a, b, FIELD, V, options).travel_time, setting, calls_each=3)
+    assert set(found) <= expected
+
+
+def test_shared_read_only_objects_answer_eight_threads_as_they_answer_one():
+    # Graphs, fields, obstacles and problems are immutable after construction: eight threads
+    # reading one of each get exactly the single-thread answers.
+    g = ap.OperatingGraph.random(200, seed=3)
+    edge_times = ap.expected_edge_times(g, V, cost_model="paper")
+    zone = ap.NoGoZone([np.array([[1500.0, 1500.0], [2500.0, 1500.0], [2500.0, 2500.0], [1500.0, 2500.0]])])
+    blocked = ap.ObstructedField(FIELD, ap.Obstacles([zone]))
+    points = np.random.default_rng(0).uniform(0.0, 10000.0, (2000, 3))
+    problem = ap.LocalPathProblem([500.0, 500.0, 10.0], [3500.0, 2500.0, 10.0], FIELD, V)
+    x = np.random.default_rng(1).uniform(*np.array(problem.bounds).T)
+    reads = {
+        "field": lambda: FIELD.velocity(points[:, :2], 0.0).tobytes(),
+        "obstructed field": lambda: blocked.velocity(points[:, :2], 0.0).tobytes(),
+        "graph": lambda: tuple(g.shortest_times(0, edge_times)),
+        "problem": lambda: repr(problem.evaluate(x).travel_time),
+    }
+    for name, read in reads.items():
+        alone = read()
+        found = _hammer(read, lambda k: None, calls_each=20)
+        assert all(r == alone for r in found), name
