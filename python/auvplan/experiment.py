@@ -415,10 +415,17 @@ def _fly_batch(scenario: Scenario, todo: List[int], log: Path, done: Dict[int, D
     def record(entry: Dict[str, Any]) -> None:
         if entry["mission"] in done:
             return
-        with log.open("a") as f:
-            f.write(json.dumps(entry) + "\n")
-            f.flush()
-            os.fsync(f.fileno())
+        # One write() of the whole line on an O_APPEND descriptor: a kill leaves the line there or
+        # not (a torn line needs a kill inside the kernel's copy; the reader skips one if met).
+        data = (json.dumps(entry) + "\n").encode()
+        fd = os.open(log, os.O_WRONLY | os.O_APPEND | os.O_CREAT, 0o644)
+        try:
+            written = 0
+            while written < len(data):
+                written += os.write(fd, data[written:])
+            os.fsync(fd)
+        finally:
+            os.close(fd)
         done[entry["mission"]] = entry
 
     try:

@@ -179,3 +179,53 @@ def test_saving_a_scenario_that_fails_half_way_leaves_the_old_file(tmp_path, mon
         ap.Scenario.paper(2).save(path)
     assert path.read_text() == before
     assert [p.name for p in tmp_path.iterdir()] == ["s.toml"]  # no temporary left behind
+
+
+KILLS = 50
+
+
+def test_fifty_kills_at_random_moments_lose_nothing_and_record_nothing_twice(tmp_path):
+    # `auvplan batch` killed with SIGKILL 50 times at seeded random moments (during start-up, the
+    # tidying rewrite of the log, flying, recording; every other run with two worker processes;
+    # before every fifth run a torn last line is planted, as a kill inside the kernel's write would
+    # leave it, so that the rewrite runs and can be hit). After each kill every complete line of
+    # the log is a JSON record and no mission is there twice; the finished batch holds every mission
+    # once, each the mission an uninterrupted batch flies.
+    import random
+    import subprocess
+    import sys
+    import time
+
+    toml = tmp_path / "k.toml"
+    toml.write_text("[scenario]\nn_nodes = 12\nseed = 5\n")
+    n = 200
+    reference = batch(ap.Scenario.load(toml), n, tmp_path / "ref", workers=2, progress=False)["missions"]
+    out, rng = tmp_path / "b", random.Random(13)
+    log = out / "missions.jsonl"
+    command = [sys.executable, "-m", "auvplan", "batch", str(toml), "--missions", str(n), "--out", str(out),
+               "--no-progress"]
+    recorded = []
+    for k in range(KILLS):
+        if k % 5 == 4 and log.exists():
+            with log.open("a") as f:
+                f.write('{"mission": 99999, "vis')
+        proc = subprocess.Popen(command + (["--workers", "2"] if k % 2 else []), stdout=subprocess.DEVNULL,
+                                stderr=subprocess.DEVNULL)
+        time.sleep(rng.uniform(0.0, 1.0))
+        proc.kill()
+        proc.wait()
+        if not log.exists():
+            continue
+        text = log.read_text()
+        complete = text.splitlines() if text.endswith("\n") else text.splitlines()[:-1]
+        missions = [json.loads(line)["mission"] for line in complete]  # every complete line parses
+        assert len(missions) == len(set(missions)), f"kill {k}: a mission recorded twice"
+        recorded.append(len(missions))
+    assert recorded and recorded[-1] < n  # the kills did interrupt the batch
+    subprocess.run(command, check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    entries = lines(log)
+    assert sorted(e["mission"] for e in entries) == list(range(n))
+    for e in entries:
+        r = reference[e["mission"]]
+        assert (e["visited"], e["status"], e["route_time"], e["seed"]) == (r["visited"], r["status"], r["route_time"],
+                                                                           r["seed"])
