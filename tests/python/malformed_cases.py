@@ -7,6 +7,7 @@ from pathlib import Path
 import numpy as np
 
 import auvplan as ap
+import auvplan.experiment  # noqa: F401 - M72 calls ap.experiment.batch
 
 V = ap.Vehicle.paper()
 
