@@ -158,6 +158,18 @@ def _netcdf_cases():
     }
 
 
+def _fail(what):
+    raise AssertionError(f"got {what!r}")
+
+
+def _netcdf_all_nan():
+    import xarray as xr
+
+    z = np.full((3, 3), np.nan)
+    return ap.currents.from_dataset(xr.Dataset({"u": (("y", "x"), z), "v": (("y", "x"), z)},
+                                               coords={"x": [0.0, 1.0, 2.0], "y": [0.0, 1.0, 2.0]}))
+
+
 def _survey_cases():
     from test_survey_patterns import PATTERNS, chain
 
@@ -200,6 +212,13 @@ def attacks():
             for name, (f, check) in NUMBER_CALLS.items() for v in NUMBERS]
     out += [("damaged data files", name, (lambda n=n, c=c, r=r: lambda t: r(_write(t, n, c)))(), None)
             for name, (n, c, r) in FILES.items()]
+    # Answered: a missing name is the row's number; data all NaN are all land (a plan then says so).
+    out += [("damaged data files", "CSV name column short",
+             lambda t: ap.waypoints.from_csv(_write(t, "w.csv", "x,y,name\n0,0\n100,0,b\n")),
+             lambda w: _answered(w) if w.names == ["0", "b"] else _fail(w.names)),
+            ("damaged data files", "NetCDF all NaN (all land)",
+             lambda t: ap.plan_local_path([0.5, 0.5, 0], [1.5, 1.5, 0], _netcdf_all_nan(), V),
+             lambda leg: _answered(leg) if leg.status == "unreachable" and leg.message else _fail(leg.status))]
     out += [("damaged data files", name, (lambda f=f: lambda t: f())(), None) for name, f in _netcdf_cases().items()]
     out += [("survey patterns", name, (lambda f=f: lambda t: f())(), check)
             for name, (f, check) in _survey_cases().items()]
