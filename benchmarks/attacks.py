@@ -88,8 +88,7 @@ NUMBER_CALLS = {
     "LambVortexField radius": (lambda v: ap.LambVortexField(np.zeros((1, 2)), [v], [1.0]), None),
     "OperatingGraph position": (lambda v: ap.OperatingGraph([[0, 0, 0], [v, 0, 0]], [[0, 1]]), None),
     "plan_route time_limit": (lambda v: ap.plan_route(_graph(), 0, 9, 7200.0, V, time_limit=v), _route_ok),
-    "Scenario battery_time": (lambda v: ap.Scenario.from_toml(f"[scenario]\nbattery_time = {v!r}\n".replace(
-        "nan", "nan").replace("1e+308", "1e308")), None),
+    "Scenario battery_time": (lambda v: ap.Scenario.from_toml(f"[scenario]\nbattery_time = {v!r}\n"), None),
 }
 
 

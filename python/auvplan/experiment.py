@@ -20,7 +20,7 @@ from typing import Any, Dict, List, Optional
 
 import numpy as np
 
-from . import __version__, _core
+from . import __version__
 from ._files import write_atomic
 from .local_path import plan_local_path
 from .report import report_to_dict

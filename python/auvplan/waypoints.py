@@ -15,7 +15,6 @@ its ``k_nearest`` nearest and the pieces joined by their closest pairs until the
 from __future__ import annotations
 
 import dataclasses
-import math
 from pathlib import Path
 from typing import Any, Dict, List, Optional, Sequence, Tuple, Union
 
