@@ -55,6 +55,7 @@ add_library(auvplan
   cpp/src/curvilinear_current.cpp
   cpp/src/firefly.cpp
   cpp/src/graph.cpp
+  cpp/src/leg_times.cpp
   cpp/src/gridded_values.cpp
   cpp/src/kinematics.cpp
   cpp/src/local_planner.cpp

@@ -40,7 +40,17 @@ void bind_route_planner(py::module_& m) {
         .def_readwrite("memetic_iterations", &RoutePlannerOptions::memetic_iterations)
         .def_readwrite("local_search_rounds", &RoutePlannerOptions::local_search_rounds)
         .def_readwrite("kicks", &RoutePlannerOptions::kicks)
-        .def_readwrite("restarts", &RoutePlannerOptions::restarts);
+        .def_readwrite("restarts", &RoutePlannerOptions::restarts)
+        .def_readwrite("threads", &RoutePlannerOptions::threads);
+
+    py::class_<RouteProgress>(m, "RouteProgress", "The best route so far at a moment of the search")
+        .def_readonly("seconds", &RouteProgress::seconds, "since the call began")
+        .def_readonly("score", &RouteProgress::score)
+        .def_readonly("time", &RouteProgress::time, "the route's time T_R (s)")
+        .def("__repr__", [](const RouteProgress& p) {
+            return "RouteProgress(seconds=" + std::to_string(p.seconds) + ", score=" + std::to_string(p.score) +
+                   ", time=" + std::to_string(p.time) + ")";
+        });
 
     py::class_<Route>(m, "Route", "A planned route: a walk from start to target within the budget")
         .def_property_readonly("status", [](const Route& r) { return to_string(r.status); }, "'feasible' or 'infeasible'")
@@ -58,6 +68,7 @@ void bind_route_planner(py::module_& m) {
         .def_readonly("seed", &Route::seed)
         .def_readonly("wall_time", &Route::wall_time)
         .def_readonly("log", &Route::log)
+        .def_readonly("progress", &Route::progress, "each better route found, in order: the convergence")
         .def("__repr__", [](const Route& r) {
             return "Route(status='" + to_string(r.status) + "', nodes=" + std::to_string(r.nodes.size()) +
                    ", time=" + std::to_string(r.time) + ", score=" + std::to_string(r.score) + ")";

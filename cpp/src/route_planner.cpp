@@ -1,11 +1,14 @@
 #include "auvplan/route_planner.hpp"
 
+#include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <functional>
 #include <cmath>
 #include <limits>
+#include <mutex>
 #include <string>
+#include <thread>
 
 #include "auvplan/detail/check.hpp"
 #include "auvplan/detail/random.hpp"
@@ -221,6 +224,7 @@ void RoutePlannerOptions::validate() const {
     if (memetic_iterations < 0)
         detail::fail_argument("memetic_iterations", memetic_iterations, "must be non-negative");
     if (restarts < 0) detail::fail_argument("restarts", restarts, "must be non-negative");
+    if (threads < 1 || threads > 256) detail::fail_argument("threads", threads, "must lie in [1, 256]");
 }
 
 RoutePlanner::RoutePlanner(RoutePlannerOptions options) : options_(std::move(options)) { options_.validate(); }
@@ -237,7 +241,7 @@ Route RoutePlanner::plan(const OperatingGraph& graph, const RouteRequest& reques
         out.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - clock_start).count();
         return out;
     };
-    const detail::RouteContext context(graph, request, o.objective);
+    detail::RouteContext context(graph, request, o.objective);
     out.shortest_time = context.from_start()[static_cast<std::size_t>(request.target)];
     if (!(out.shortest_time <= request.budget * (1 + 1e-12))) {
         out.message = std::isfinite(out.shortest_time)
@@ -251,31 +255,64 @@ Route RoutePlanner::plan(const OperatingGraph& graph, const RouteRequest& reques
     }
 
     const bool local_search = o.solver == "foa+ls";
+    // settings.foa.time_limit bounds the whole call: every phase stops at the deadline with the
+    // best route it has, and a later phase only ever replaces a route by a better one.
+    const double limit = o.settings.foa.time_limit;
+    const auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - clock_start).count(); };
+    if (std::isfinite(limit)) {
+        const auto deadline = clock_start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                                std::chrono::duration<double>(limit));
+        context.set_deadline(deadline);
+    }
     const RouteProblem problem(context, local_search ? std::max(1, o.local_search_rounds) : 0);
     SolverSettings settings = o.settings;
     if (local_search) settings.foa.iterations = o.memetic_iterations;
+    settings.foa.time_limit = std::max(limit - elapsed(), 1e-9);  // what is left of the call's
     const Result r = make_optimizer(local_search ? "foa" : o.solver, settings)->solve(problem);
     detail::Walk best = problem.best();
-    if (local_search) {
-        // Iterated local search: from the FOA's best and from fresh random decodes, the kicks
-        // shared between the chains, the best chain's result kept.
-        const int chains = std::max(1, std::min(o.restarts + 1, o.kicks));
-        // settings.foa.time_limit bounds the whole call: the kicks stop when it has run out.
-        const double limit = o.settings.foa.time_limit;
-        const std::function<bool()> out_of_time = [&] {
-            return std::chrono::duration<double>(std::chrono::steady_clock::now() - clock_start).count() >= limit;
-        };
-        detail::Rng rng(o.settings.foa.seed ^ 0x5851f42d4c957f2dULL);
-        for (int c = 0; c < chains; ++c) {
-            detail::Walk w = best;
-            if (c > 0) {
-                Eigen::VectorXd priority(problem.dimension());
-                for (Eigen::Index k = 0; k < priority.size(); ++k) priority(k) = rng.uniform01();
-                w = context.decode(priority);
-            }
-            context.perturb_and_improve(w, o.kicks / chains, rng.next(), out_of_time);
-            if (c == 0 || context.better(w, best)) best = w;
+    std::mutex progress_mutex;
+    detail::Walk best_so_far;
+    auto record = [&](const detail::Walk& w) {
+        const std::lock_guard<std::mutex> lock(progress_mutex);
+        if (out.progress.empty() || context.better(w, best_so_far)) {
+            best_so_far = w;
+            out.progress.push_back({elapsed(), w.score, w.time});
         }
+    };
+    record(best);
+    if (local_search) {
+        // Iterated local search: chains from the FOA's best and from the empty route, the kicks
+        // shared between them, run by `threads` workers, the best chain's result kept (ties to
+        // the first chain, so that the result does not depend on the threads).
+        const int chains = std::max(1, std::min(o.restarts + 1, o.kicks));
+        detail::Rng rng(o.settings.foa.seed ^ 0x5851f42d4c957f2dULL);
+        std::vector<std::uint64_t> seeds(static_cast<std::size_t>(chains));
+        for (auto& seed : seeds) seed = rng.next();
+        std::vector<detail::Walk> results(static_cast<std::size_t>(chains));
+        std::vector<char> done(static_cast<std::size_t>(chains), 0);
+        std::atomic<int> next_chain{0};
+        auto work = [&](detail::RouteContext& local) {
+            for (int c = next_chain++; c < chains && !local.expired() && !local.collects_all(best); c = next_chain++) {
+                const auto sc = static_cast<std::size_t>(c);
+                // Chains start from the FOA's best, then from the empty route filled with a greed
+                // of their own (insertion by score / detour^greed: 0 takes the highest scores
+                // wherever they are, which is what finds remote clusters of high scores).
+                constexpr double kGreed[] = {0.0, 0.5, 0.25, 1.0, 2.0};
+                const double greed = c == 0 ? 1.0 : kGreed[(c - 1) % 5];
+                detail::Walk w = c == 0 ? best : local.fastest_walk();
+                local.perturb_and_improve(w, o.kicks / chains, seeds[sc], record, greed);
+                results[sc] = std::move(w);
+                done[sc] = 1;
+            }
+        };
+        const int workers = std::min(o.threads, chains);
+        std::vector<detail::RouteContext> copies(static_cast<std::size_t>(workers - 1), context);
+        std::vector<std::thread> pool;
+        for (auto& copy : copies) pool.emplace_back(work, std::ref(copy));
+        work(context);
+        for (auto& t : pool) t.join();
+        for (std::size_t c = 0; c < results.size(); ++c)
+            if (done[c] && context.better(results[c], best)) best = results[c];
     }
 
     if (o.objective != RouteObjective::Score) context.lengthen(best);

@@ -17,75 +17,17 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 /// Budget round-off: sums of edge times may exceed an exactly fitting budget by a few ulps.
 constexpr double kSlack = 1e-12;
 /// Up to this many reachable nodes the local search tries every node at every position; above
-/// it, each node only next to its kNear nearest (a full scan costs O(nodes x stops) per move).
+/// it, each node only next to its kNear nearest by time (a full scan costs O(nodes x stops) per
+/// move).
 constexpr std::size_t kFullScan = 120;
 constexpr std::size_t kNear = 16;
+/// Insertion tries every node at every gap up to this many (node, gap) pairs.
+constexpr std::size_t kEveryGap = 1 << 15;
+/// Legs searched for on their own (neither near nor an edge) kept per context, at most.
+constexpr std::size_t kSearchedLegs = 1 << 16;
 /// The iterated local search stops after this many kicks without a better route.
 constexpr int kPatience = 120;
 
-/// The k nearest other points (by horizontal distance) of each point, nearest first (ties by
-/// index): a 2-d tree split at medians, so any point set works in O(n log n) — collinear survey
-/// lines, duplicated points, huge or tiny extents alike (a grid sized by area does not).
-std::vector<std::vector<int>> nearest(const std::vector<Eigen::Vector2d>& pts, std::size_t k) {
-    const std::size_t n = pts.size();
-    std::vector<int> order(n);
-    std::iota(order.begin(), order.end(), 0);
-    // order[lo, hi) is a subtree: its median at mid splits it on the wider axis of its box.
-    std::vector<signed char> axis(n, 0);
-    std::function<void(std::size_t, std::size_t)> build = [&](std::size_t lo, std::size_t hi) {
-        if (hi - lo <= 1) return;
-        Eigen::Vector2d a = pts[static_cast<std::size_t>(order[lo])], b = a;
-        for (std::size_t i = lo; i < hi; ++i) {
-            a = a.cwiseMin(pts[static_cast<std::size_t>(order[i])]);
-            b = b.cwiseMax(pts[static_cast<std::size_t>(order[i])]);
-        }
-        const int ax = (b.x() - a.x()) >= (b.y() - a.y()) ? 0 : 1;
-        const std::size_t mid = lo + (hi - lo) / 2;
-        std::nth_element(order.begin() + static_cast<std::ptrdiff_t>(lo), order.begin() + static_cast<std::ptrdiff_t>(mid),
-                         order.begin() + static_cast<std::ptrdiff_t>(hi), [&](int u, int v) {
-                             const double pu = pts[static_cast<std::size_t>(u)][ax], pv = pts[static_cast<std::size_t>(v)][ax];
-                             return pu < pv || (pu == pv && u < v);
-                         });
-        axis[mid] = static_cast<signed char>(ax);
-        build(lo, mid);
-        build(mid + 1, hi);
-    };
-    build(0, n);
-    std::vector<std::vector<int>> out(n);
-    std::vector<std::pair<double, int>> best;  // a max-heap of the k nearest so far
-    for (std::size_t i = 0; i < n; ++i) {
-        best.clear();
-        const Eigen::Vector2d q = pts[i];
-        std::function<void(std::size_t, std::size_t)> visit = [&](std::size_t lo, std::size_t hi) {
-            if (lo >= hi) return;
-            const std::size_t mid = lo + (hi - lo) / 2;
-            const int j = order[mid];
-            if (static_cast<std::size_t>(j) != i) {
-                const std::pair<double, int> c{(pts[static_cast<std::size_t>(j)] - q).squaredNorm(), j};
-                if (best.size() < k) {
-                    best.push_back(c);
-                    std::push_heap(best.begin(), best.end());
-                } else if (c < best.front()) {
-                    std::pop_heap(best.begin(), best.end());
-                    best.back() = c;
-                    std::push_heap(best.begin(), best.end());
-                }
-            }
-            if (hi - lo == 1) return;
-            const int ax = axis[mid];
-            const double d = q[ax] - pts[static_cast<std::size_t>(j)][ax];
-            const auto near = d < 0.0 ? std::pair{lo, mid} : std::pair{mid + 1, hi};
-            const auto far = d < 0.0 ? std::pair{mid + 1, hi} : std::pair{lo, mid};
-            visit(near.first, near.second);
-            // The far side can hold a nearer point (or an equal one with a smaller index).
-            if (best.size() < k || d * d <= best.front().first) visit(far.first, far.second);
-        };
-        visit(0, n);
-        std::sort(best.begin(), best.end());
-        for (const auto& c : best) out[i].push_back(c.second);
-    }
-    return out;
-}
 }  // namespace
 
 RouteContext::RouteContext(const OperatingGraph& graph, const RouteRequest& request, RouteObjective objective)
@@ -95,30 +37,33 @@ RouteContext::RouteContext(const OperatingGraph& graph, const RouteRequest& requ
       budget_(request.budget),
       objective_(objective),
       score_(graph.scores().data(), graph.scores().data() + graph.n_nodes()),
-      out_(static_cast<std::size_t>(n_)),
-      in_(static_cast<std::size_t>(n_)),
-      n_edges_(graph.n_edges()),
-      forward_(static_cast<std::size_t>(n_)),
-      reverse_(static_cast<std::size_t>(n_)) {
+      n_edges_(graph.n_edges()) {
     for (int c : request.collected) score_[static_cast<std::size_t>(c)] = 0.0;
     std::vector<char> removed(static_cast<std::size_t>(n_edges_), 0);
     for (int e : request.removed_edges) removed[static_cast<std::size_t>(e)] = 1;
+    auto out = std::make_shared<Adjacency>(static_cast<std::size_t>(n_));
+    auto in = std::make_shared<Adjacency>(static_cast<std::size_t>(n_));
     const Eigen::MatrixX2i& edges = graph.edges();
     for (int k = 0; k < n_edges_; ++k) {
         if (removed[static_cast<std::size_t>(k)]) continue;
         const int a = edges(k, 0), b = edges(k, 1);
         const double ab = request.edge_times(k, 0), ba = request.edge_times(k, 1);
         if (std::isfinite(ab)) {
-            out_[static_cast<std::size_t>(a)].push_back({b, k, ab});
-            in_[static_cast<std::size_t>(b)].push_back({a, k, ab});
+            (*out)[static_cast<std::size_t>(a)].push_back({b, k, ab});
+            (*in)[static_cast<std::size_t>(b)].push_back({a, k, ab});
         }
         if (std::isfinite(ba)) {
-            out_[static_cast<std::size_t>(b)].push_back({a, k, ba});
-            in_[static_cast<std::size_t>(a)].push_back({b, k, ba});
+            (*out)[static_cast<std::size_t>(b)].push_back({a, k, ba});
+            (*in)[static_cast<std::size_t>(a)].push_back({b, k, ba});
         }
     }
-    from_start_ = forward(start_).time;
-    to_target_ = reverse(target_).time;
+    out_ = std::move(out);
+    in_ = std::move(in);
+    Row row;
+    dijkstra(start_, false, row);
+    from_start_ = row.time;
+    dijkstra(target_, true, row);
+    to_target_ = row.time;
     position_.assign(static_cast<std::size_t>(n_), -1);
     double smallest = kInf;
     for (int v = 0; v < n_; ++v) {
@@ -126,29 +71,27 @@ RouteContext::RouteContext(const OperatingGraph& graph, const RouteRequest& requ
         if (from_start_[sv] + to_target_[sv] <= budget_ * (1 + kSlack)) {
             position_[sv] = static_cast<int>(reachable_.size());
             reachable_.push_back(v);
+            reachable_score_ += score_[sv];
         }
         if (score_[sv] > 0.0) smallest = std::min(smallest, score_[sv]);
     }
     // Ties (equal scores or equal time fits) are broken by a term too small to outweigh any
     // difference in the primary objective.
     tie_weight_ = 1e-6 * (std::isfinite(smallest) ? smallest : 1.0);
+    full_scan_ = reachable_.size() <= kFullScan;
+    // Small graphs: every leg is near (exact fastest paths between all nodes).
+    legs_ = std::make_shared<const LegTimes>(*out_, reachable_, position_, full_scan_ ? reachable_.size() : kNear);
     node_marks_.assign(static_cast<std::size_t>(n_), 0);
     scratch_marks_.assign(static_cast<std::size_t>(n_), 0);
+    taken_marks_.assign(static_cast<std::size_t>(n_), 0);
     edge_marks_.assign(static_cast<std::size_t>(n_edges_), 0);
     best_detour_.assign(static_cast<std::size_t>(n_), kInf);
     best_position_.assign(static_cast<std::size_t>(n_), 0);
-    if (reachable_.size() > kFullScan) {
-        std::vector<Eigen::Vector2d> pts;
-        for (int v : reachable_) pts.push_back(graph.position(v).head<2>());
-        const auto local = nearest(pts, kNear);
-        near_.resize(static_cast<std::size_t>(n_));
-        for (std::size_t i = 0; i < reachable_.size(); ++i)
-            for (int j : local[i]) near_[static_cast<std::size_t>(reachable_[i])].push_back(reachable_[static_cast<std::size_t>(j)]);
-    }
+    stop_index_.assign(static_cast<std::size_t>(n_), -1);
 }
 
 void RouteContext::dijkstra(int source, bool backwards, Row& row) const {
-    const auto& adjacency = backwards ? in_ : out_;
+    const auto& adjacency = backwards ? *in_ : *out_;
     row.time.assign(static_cast<std::size_t>(n_), kInf);
     row.previous.assign(static_cast<std::size_t>(n_), -1);
     row.edge.assign(static_cast<std::size_t>(n_), -1);
@@ -172,22 +115,62 @@ void RouteContext::dijkstra(int source, bool backwards, Row& row) const {
     }
 }
 
-const RouteContext::Row& RouteContext::forward(int u) const {
-    auto& slot = forward_[static_cast<std::size_t>(u)];
-    if (!slot) {
-        slot = std::make_unique<Row>();
-        dijkstra(u, false, *slot);
+const RouteContext::SearchedLeg& RouteContext::searched_leg(int a, int b) const {
+    const std::uint64_t key = (static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32) | static_cast<std::uint32_t>(b);
+    if (const auto it = searched_.find(key); it != searched_.end()) return it->second;
+    if (searched_.size() >= kSearchedLegs) searched_.clear();
+    // Dijkstra from a over the reachable nodes (no route passes through another) until b.
+    std::unordered_map<int, std::pair<double, std::pair<int, int>>> seen;  // node -> time, (previous, edge)
+    using Item = std::pair<double, int>;
+    std::priority_queue<Item, std::vector<Item>, std::greater<>> queue;
+    seen[a] = {0.0, {-1, -1}};
+    queue.push({0.0, a});
+    SearchedLeg leg{kInf, {}, {}};
+    while (!queue.empty()) {
+        const auto [t, u] = queue.top();
+        queue.pop();
+        if (t > seen[u].first) continue;
+        if (u == b) {
+            leg.time = t;
+            for (int v = b; v != a; v = seen[v].second.first) {
+                leg.nodes.push_back(v);
+                leg.edges.push_back(seen[v].second.second);
+            }
+            std::reverse(leg.nodes.begin(), leg.nodes.end());
+            std::reverse(leg.edges.begin(), leg.edges.end());
+            break;
+        }
+        for (const Arc& arc : (*out_)[static_cast<std::size_t>(u)]) {
+            if (position_[static_cast<std::size_t>(arc.to)] < 0) continue;
+            const double ta = t + arc.time;
+            const auto it = seen.find(arc.to);
+            if (it != seen.end() && !(ta < it->second.first)) continue;
+            seen[arc.to] = {ta, {u, arc.edge}};
+            queue.push({ta, arc.to});
+        }
     }
-    return *slot;
+    return searched_.emplace(key, std::move(leg)).first->second;
 }
 
-const RouteContext::Row& RouteContext::reverse(int u) const {
-    auto& slot = reverse_[static_cast<std::size_t>(u)];
-    if (!slot) {
-        slot = std::make_unique<Row>();
-        dijkstra(u, true, *slot);
-    }
-    return *slot;
+double RouteContext::leg(int a, int b) const {
+    const double t = legs_->time(a, b);
+    return t != LegTimes::kUnknown ? t : searched_leg(a, b).time;
+}
+
+bool RouteContext::leg_path(int a, int b, std::vector<int>& nodes, std::vector<int>& edges) const {
+    if (legs_->path(a, b, nodes, edges)) return true;
+    const SearchedLeg& leg = searched_leg(a, b);
+    if (!std::isfinite(leg.time)) return false;
+    nodes.insert(nodes.end(), leg.nodes.begin(), leg.nodes.end());
+    edges.insert(edges.end(), leg.edges.begin(), leg.edges.end());
+    return true;
+}
+
+bool RouteContext::expired() const {
+    if (expired_) return true;
+    if (deadline_ == std::chrono::steady_clock::time_point::max()) return false;
+    expired_ = std::chrono::steady_clock::now() >= deadline_;  // latched: every later question says so too
+    return expired_;
 }
 
 int RouteContext::next_mark(std::vector<int>& marks, int& value) {
@@ -209,6 +192,10 @@ double RouteContext::walk_score(const std::vector<int>& nodes) const {
         }
     }
     return s;
+}
+
+bool RouteContext::collects_all(const Walk& walk) const {
+    return objective_ != RouteObjective::TimeFit && walk.score >= reachable_score_;
 }
 
 bool RouteContext::better(const Walk& a, const Walk& b) const { return cost(a) < cost(b); }
@@ -234,7 +221,7 @@ bool RouteContext::close(Walk& walk, std::vector<int>& edges, std::vector<char>&
         queue.pop();
         if (t > time[static_cast<std::size_t>(u)]) continue;
         if (u == target_) break;
-        for (const Arc& a : out_[static_cast<std::size_t>(u)]) {
+        for (const Arc& a : (*out_)[static_cast<std::size_t>(u)]) {
             if (used[static_cast<std::size_t>(a.edge)]) continue;
             const double ta = t + a.time;
             if (ta < time[static_cast<std::size_t>(a.to)]) {
@@ -259,6 +246,16 @@ bool RouteContext::close(Walk& walk, std::vector<int>& edges, std::vector<char>&
     return true;
 }
 
+Walk RouteContext::fastest_walk() const {
+    Walk w;
+    w.nodes.push_back(start_);
+    std::vector<int> edges;
+    std::vector<char> used(static_cast<std::size_t>(n_edges_), 0);
+    close(w, edges, used);  // fits: the request is feasible
+    w.score = walk_score(w.nodes);
+    return w;
+}
+
 Walk RouteContext::decode(const Eigen::VectorXd& priority) const {
     Walk w;
     w.nodes.push_back(start_);
@@ -276,7 +273,7 @@ Walk RouteContext::decode(const Eigen::VectorXd& priority) const {
         int best = -1;
         double best_value = -kInf;
         const Arc* best_arc = nullptr;
-        for (const Arc& a : out_[static_cast<std::size_t>(cur)]) {
+        for (const Arc& a : (*out_)[static_cast<std::size_t>(cur)]) {
             if (used[static_cast<std::size_t>(a.edge)]) continue;
             const int p = position_[static_cast<std::size_t>(a.to)];
             if (p < 0 || w.time + a.time + to_target_[static_cast<std::size_t>(a.to)] > limit) continue;
@@ -333,21 +330,18 @@ bool RouteContext::expand(const std::vector<int>& stops, Walk& out) const {
     const int mark = next_mark(edge_marks_, edge_mark_);
     out.nodes.assign(1, stops.front());
     out.time = 0.0;
-    std::vector<int> leg;
+    std::vector<int> edges;
     for (std::size_t k = 0; k + 1 < stops.size(); ++k) {
         const int a = stops[k], b = stops[k + 1];
         if (a == b) continue;
-        const Row& row = forward(a);
-        if (!std::isfinite(row.time[static_cast<std::size_t>(b)])) return false;
-        leg.clear();
-        for (int v = b; v != a; v = row.previous[static_cast<std::size_t>(v)]) {
-            int& m = edge_marks_[static_cast<std::size_t>(row.edge[static_cast<std::size_t>(v)])];
+        edges.clear();
+        if (!leg_path(a, b, out.nodes, edges)) return false;
+        for (int e : edges) {
+            int& m = edge_marks_[static_cast<std::size_t>(e)];
             if (m == mark) return false;  // an edge twice
             m = mark;
-            leg.push_back(v);
         }
-        out.nodes.insert(out.nodes.end(), leg.rbegin(), leg.rend());
-        out.time += row.time[static_cast<std::size_t>(b)];
+        out.time += leg(a, b);
     }
     out.score = walk_score(out.nodes);
     return true;
@@ -360,7 +354,7 @@ void RouteContext::lengthen(Walk& walk, int expansions) const {
     // The edge of each step (the cheapest arc a -> b when the graph has parallel edges).
     auto step_arc = [&](int a, int b) -> const Arc* {
         const Arc* best = nullptr;
-        for (const Arc& arc : out_[static_cast<std::size_t>(a)])
+        for (const Arc& arc : (*out_)[static_cast<std::size_t>(a)])
             if (arc.to == b && !used[static_cast<std::size_t>(arc.edge)] && (!best || arc.time < best->time)) best = &arc;
         return best;
     };
@@ -374,7 +368,17 @@ void RouteContext::lengthen(Walk& walk, int expansions) const {
         step_times.push_back(arc->time);
     }
     std::vector<int> path, best_path;
+    std::unordered_map<int, Row> to_node;  // fastest times to a node on all usable edges
+    auto reverse = [&](int b) -> const Row& {
+        auto it = to_node.find(b);
+        if (it == to_node.end()) {
+            it = to_node.emplace(b, Row{}).first;
+            dijkstra(b, true, it->second);
+        }
+        return it->second;
+    };
     for (;;) {
+        if (expired()) return;
         const double slack = limit - walk.time;
         if (!(slack > 0.0)) return;
         double best_gain = 0.0;
@@ -390,7 +394,7 @@ void RouteContext::lengthen(Walk& walk, int expansions) const {
             // Depth-first over unused edges, pruned by the fastest remaining time to b.
             std::function<void(int, double)> search = [&](int u, double t) {
                 if (--budget < 0 || best_gain >= slack) return;
-                for (const Arc& arc : out_[static_cast<std::size_t>(u)]) {
+                for (const Arc& arc : (*out_)[static_cast<std::size_t>(u)]) {
                     if (used[static_cast<std::size_t>(arc.edge)]) continue;
                     const double next = t + arc.time;
                     if (next + to_b.time[static_cast<std::size_t>(arc.to)] > most) continue;
@@ -442,158 +446,206 @@ void RouteContext::improve(Walk& walk, int rounds, double detour_exponent, const
     const double limit = budget_ * (1 + kSlack);
     if (!expand(stops, cur) || cur.time > limit || better(walk, cur)) return;
     Walk trial;
+    // Where each stop is in `stops` (interior stops and the ends; -1 elsewhere).
+    auto index_stops = [&] {
+        for (std::size_t p = 0; p < stops.size(); ++p) stop_index_[static_cast<std::size_t>(stops[p])] = static_cast<int>(p);
+    };
+    auto forget_stops = [&] {
+        for (int v : stops) stop_index_[static_cast<std::size_t>(v)] = -1;
+    };
+    index_stops();
     auto try_stops = [&](const std::vector<int>& candidate) {
         if (expand(candidate, trial) && trial.time <= limit && better(trial, cur)) {
             std::swap(cur, trial);
+            forget_stops();
             stops = candidate;
+            index_stops();
             return true;
         }
         return false;
     };
-    auto leg_time = [&](int a, int b) { return a == b ? 0.0 : forward(a).time[static_cast<std::size_t>(b)]; };
-    auto detour = [&](int a, int v, int b) {
-        return leg_time(a, v) + reverse(b).time[static_cast<std::size_t>(v)] - leg_time(a, b);
-    };
+    auto detour = [&](int a, int v, int b) { return leg(a, v) + leg(v, b) - leg(a, b); };
     const bool by_score = objective_ != RouteObjective::TimeFit;
     const bool fill = objective_ == RouteObjective::ScoreFill;  // equal-score moves that lengthen the route help
+    const double tiny = 1e-12 * budget_;
 
     // Insertion: the unvisited node whose cheapest detour fits and is the best value (score per
-    // second; for time_fit the longest detour that fits), until none fits.
+    // second; for time_fit the longest detour that fits), until none fits. Small graphs try every
+    // node at every position; large ones a node only next to the stops it is near. The detours
+    // are kept between insertions: one changes only the detours at its own position.
     bool first_insertion = true;
+    std::vector<int> touched;
     auto insertion = [&] {
         bool any = false;
         const bool keep_out = first_insertion;  // the tabu nodes wait for the second pass
         first_insertion = false;
-        for (;;) {
-            const int mark = next_mark(node_marks_, node_mark_);
-            for (int v : cur.nodes) node_marks_[static_cast<std::size_t>(v)] = mark;
-            if (keep_out)
-                for (int v : tabu) node_marks_[static_cast<std::size_t>(v)] = mark;
-            struct Option { double rank; int node; std::size_t at; };
-            std::vector<Option> options;
-            auto consider = [&](int v, double best, std::size_t at) {
-                if (!(cur.time + best <= limit)) return;
-                const double rank = by_score ? score_[static_cast<std::size_t>(v)] /
-                                                   std::pow(std::max(best, 1e-12 * budget_), detour_exponent)
-                                             : best;
-                options.push_back({rank, v, at});
-            };
-            auto wanted = [&](int v) {
-                return node_marks_[static_cast<std::size_t>(v)] != mark && (!by_score || score_[static_cast<std::size_t>(v)] > 0.0);
-            };
-            if (near_.empty()) {
-                // Every node at every position: position by position over the rows, which are
-                // looked up once per position.
-                std::vector<int> pool;
+        const int mark = next_mark(taken_marks_, taken_mark_);  // walk_score uses node_marks_
+        auto mark_walk = [&] {
+            for (int v : cur.nodes) taken_marks_[static_cast<std::size_t>(v)] = mark;
+        };
+        mark_walk();
+        if (keep_out)
+            for (int v : tabu) taken_marks_[static_cast<std::size_t>(v)] = mark;
+        auto wanted = [&](int v) {
+            return taken_marks_[static_cast<std::size_t>(v)] != mark && (!by_score || score_[static_cast<std::size_t>(v)] > 0.0);
+        };
+        // Every node at every gap while that is cheap (small graphs, short routes): near lists
+        // alone never offer a node far from the route (another cluster).
+        const bool every = full_scan_ || (legs_->dense() && stops.size() * reachable_.size() <= kEveryGap);
+        const int seen = next_mark(scratch_marks_, scratch_mark_);
+        touched.clear();
+        auto offer = [&](int v, std::size_t p) {
+            const double d = detour(stops[p], v, stops[p + 1]);
+            const auto sv = static_cast<std::size_t>(v);
+            if (scratch_marks_[sv] != seen) {
+                scratch_marks_[sv] = seen;
+                touched.push_back(v);
+                best_detour_[sv] = kInf;
+            }
+            if (d < best_detour_[sv] || (d == best_detour_[sv] && p < best_position_[sv])) {
+                best_detour_[sv] = d;
+                best_position_[sv] = p;
+            }
+        };
+        auto scan = [&](std::size_t p) {  // the gap between stops p and p + 1
+            if (p + 1 >= stops.size() || (stops[p] == stops[p + 1] && stops.size() > 2)) return;
+            if (every) {
                 for (int v : reachable_)
-                    if (wanted(v)) {
-                        pool.push_back(v);
-                        best_detour_[static_cast<std::size_t>(v)] = kInf;
-                    }
-                for (std::size_t p = 0; p + 1 < stops.size(); ++p) {
-                    if (stops[p] == stops[p + 1]) continue;
-                    const double* from = forward(stops[p]).time.data();
-                    const double* to = reverse(stops[p + 1]).time.data();
-                    const double direct = from[stops[p + 1]];
-                    for (int v : pool) {
-                        const auto sv = static_cast<std::size_t>(v);
-                        const double d = from[sv] + to[sv] - direct;
-                        if (d < best_detour_[sv]) {
-                            best_detour_[sv] = d;
-                            best_position_[sv] = p;
-                        }
-                    }
-                }
-                if (stops.size() == 2 && stops[0] == stops[1])  // an empty round trip: out and back
-                    for (int v : pool)
-                        best_detour_[static_cast<std::size_t>(v)] = detour(stops[0], v, stops[1]), best_position_[static_cast<std::size_t>(v)] = 0;
-                for (int v : pool)
-                    consider(v, best_detour_[static_cast<std::size_t>(v)], best_position_[static_cast<std::size_t>(v)]);
-            } else {
-                // Large graphs: a node is tried only next to the stops it is among the nearest of.
-                const int seen = next_mark(scratch_marks_, scratch_mark_);
-                std::vector<int> touched;
+                    if (wanted(v)) offer(v, p);
+                return;
+            }
+            for (int end : {stops[p], stops[p + 1]})
+                for (int v : near(end))
+                    if (wanted(v)) offer(v, p);
+        };
+        // A node's cheapest gap again, after the one it had was used by another node.
+        auto rescan = [&](int v) {
+            best_detour_[static_cast<std::size_t>(v)] = kInf;
+            if (every) {
                 for (std::size_t p = 0; p + 1 < stops.size(); ++p)
-                    for (int end : {stops[p], stops[p + 1]})
-                        for (int v : near_[static_cast<std::size_t>(end)]) {
-                            if (!wanted(v)) continue;
-                            const double d = detour(stops[p], v, stops[p + 1]);
-                            const auto sv = static_cast<std::size_t>(v);
-                            if (scratch_marks_[sv] != seen) {
-                                scratch_marks_[sv] = seen;
-                                touched.push_back(v);
-                                best_detour_[sv] = kInf;
-                            }
-                            if (d < best_detour_[sv]) {
-                                best_detour_[sv] = d;
-                                best_position_[sv] = p;
-                            }
-                        }
-                for (int v : touched)
-                    consider(v, best_detour_[static_cast<std::size_t>(v)], best_position_[static_cast<std::size_t>(v)]);
+                    if (!(stops[p] == stops[p + 1] && stops.size() > 2)) offer(v, p);
+                return;
             }
-            std::sort(options.begin(), options.end(), [](const Option& a, const Option& b) { return a.rank > b.rank; });
-            bool inserted = false;
-            for (std::size_t i = 0; i < options.size() && i < 8 && !inserted; ++i) {
-                std::vector<int> candidate = stops;
-                candidate.insert(candidate.begin() + static_cast<std::ptrdiff_t>(options[i].at) + 1, options[i].node);
-                inserted = try_stops(candidate);
+            for (int c : near(v)) {
+                const int q = stop_index_[static_cast<std::size_t>(c)];
+                if (q < 0) continue;
+                if (q + 1 < static_cast<int>(stops.size())) offer(v, static_cast<std::size_t>(q));
+                if (q > 0) offer(v, static_cast<std::size_t>(q) - 1);
             }
-            if (!inserted) return any;
+        };
+        for (std::size_t p = 0; p + 1 < stops.size(); ++p) scan(p);
+        for (;;) {
+            if (expired()) return any;
+            int pick = -1;
+            double pick_rank = -kInf;
+            for (int v : touched) {
+                const auto sv = static_cast<std::size_t>(v);
+                if (!wanted(v) || !(cur.time + best_detour_[sv] <= limit)) continue;
+                const double rank = by_score ? score_[sv] / std::pow(std::max(best_detour_[sv], tiny), detour_exponent)
+                                             : best_detour_[sv];
+                if (rank > pick_rank || (rank == pick_rank && v < pick)) {
+                    pick_rank = rank;
+                    pick = v;
+                }
+            }
+            if (pick < 0) return any;
+            const std::size_t at = best_position_[static_cast<std::size_t>(pick)];
+            std::vector<int> candidate = stops;
+            candidate.insert(candidate.begin() + static_cast<std::ptrdiff_t>(at) + 1, pick);
+            if (!try_stops(candidate)) {
+                // An empty round trip: out and back on one edge is not a route (an edge twice);
+                // the nearest second node that fits closes a loop.
+                if (stops.size() == 2 && stops[0] == stops[1]) {
+                    const int home = stops[0];
+                    int second = -1;
+                    double best_time = kInf;
+                    for (int u : near(pick)) {
+                        const double t = leg(home, pick) + leg(pick, u) + leg(u, home);
+                        if (u != home && wanted(u) && t <= limit && t < best_time) best_time = t, second = u;
+                    }
+                    if (second >= 0 && try_stops({home, pick, second, home})) return true;
+                }
+                taken_marks_[static_cast<std::size_t>(pick)] = mark;  // not here: not in this pass
+                continue;
+            }
             any = true;
+            mark_walk();
+            // Gaps after `at` moved one on; the gap at `at` is now two, offered afresh.
+            std::vector<int> lost;
+            for (int v : touched) {
+                std::size_t& q = best_position_[static_cast<std::size_t>(v)];
+                if (q > at) ++q;
+                else if (q == at && wanted(v)) lost.push_back(v);
+            }
+            for (int v : lost) rescan(v);
+            scan(at);
+            scan(at + 1);
         }
     };
 
     // 2-opt on the stops: reverse stops i..j when it saves time (directed times: the reversed
-    // legs are priced in their new direction).
+    // legs are priced in their new direction). Small graphs try every pair; large ones the
+    // pairs where a new leg joins near nodes.
     auto two_opt = [&] {
         bool any = false;
         const std::size_t k = stops.size();
         if (k < 4) return false;
         std::vector<double> fwd(k - 1), bwd(k - 1), fwd_sum(k, 0.0), bwd_sum(k, 0.0);
-        std::vector<const double*> row(k);  // forward rows of the stops, looked up once
         auto prices = [&] {
-            for (std::size_t p = 0; p < k; ++p) row[p] = forward(stops[p]).time.data();
             for (std::size_t p = 0; p + 1 < k; ++p) {
-                fwd[p] = leg_time(stops[p], stops[p + 1]);
-                bwd[p] = leg_time(stops[p + 1], stops[p]);
+                fwd[p] = leg(stops[p], stops[p + 1]);
+                bwd[p] = leg(stops[p + 1], stops[p]);
                 fwd_sum[p + 1] = fwd_sum[p] + fwd[p];
                 bwd_sum[p + 1] = bwd_sum[p] + bwd[p];
             }
         };
-        auto leg = [&](std::size_t a, std::size_t b) { return stops[a] == stops[b] ? 0.0 : row[a][stops[b]]; };
+        // Reverses stops i..j (1 <= i < j <= k - 2) when that saves time.
+        auto attempt = [&](std::size_t i, std::size_t j) {
+            const double before = fwd[i - 1] + fwd[j] + (fwd_sum[j] - fwd_sum[i]);
+            const double after = leg(stops[i - 1], stops[j]) + leg(stops[i], stops[j + 1]) + (bwd_sum[j] - bwd_sum[i]);
+            if (!(after < before - tiny)) return false;
+            std::vector<int> candidate = stops;
+            std::reverse(candidate.begin() + static_cast<std::ptrdiff_t>(i), candidate.begin() + static_cast<std::ptrdiff_t>(j) + 1);
+            if (!try_stops(candidate)) return false;
+            prices();  // same length: the scan goes on from here
+            return true;
+        };
         prices();
-        for (std::size_t i = 1; i + 2 < k; ++i)
-            for (std::size_t j = i + 1; j + 1 < k; ++j) {
-                const double before = fwd[i - 1] + fwd[j] + (fwd_sum[j] - fwd_sum[i]);
-                const double after = leg(i - 1, j) + leg(i, j + 1) + (bwd_sum[j] - bwd_sum[i]);
-                if (after < before - 1e-12 * budget_) {
-                    std::vector<int> candidate = stops;
-                    std::reverse(candidate.begin() + static_cast<std::ptrdiff_t>(i),
-                                 candidate.begin() + static_cast<std::ptrdiff_t>(j) + 1);
-                    if (try_stops(candidate)) {
-                        any = true;
-                        prices();  // same length: the scan goes on from here
-                    }
-                }
+        for (std::size_t i = 1; i + 2 < k; ++i) {
+            if (expired()) break;
+            if (full_scan_) {
+                for (std::size_t j = i + 1; j + 1 < k; ++j) any = attempt(i, j) || any;
+                continue;
             }
+            // New leg stops[i - 1] -> stops[j] with stops[j] near stops[i - 1], and new leg
+            // stops[i] -> stops[j + 1] with stops[i] near... seen from stops[j + 1]'s side.
+            for (int c : near(stops[i - 1])) {
+                const int j = stop_index_[static_cast<std::size_t>(c)];
+                if (j > static_cast<int>(i) && j + 1 < static_cast<int>(k)) any = attempt(i, static_cast<std::size_t>(j)) || any;
+            }
+            for (int c : near(stops[i])) {
+                const int j1 = stop_index_[static_cast<std::size_t>(c)];  // stops[j + 1]
+                if (j1 > static_cast<int>(i) + 1 && j1 < static_cast<int>(k)) any = attempt(i, static_cast<std::size_t>(j1 - 1)) || any;
+            }
+        }
         return any;
     };
 
     // Exchange: replace an interior stop by an unvisited node in its place when that is better.
     auto exchange = [&] {
         bool any = false;
-        const int mark = next_mark(node_marks_, node_mark_);
-        for (int v : cur.nodes) node_marks_[static_cast<std::size_t>(v)] = mark;
+        const int mark = next_mark(taken_marks_, taken_mark_);  // walk_score uses node_marks_
+        for (int v : cur.nodes) taken_marks_[static_cast<std::size_t>(v)] = mark;
         for (std::size_t p = 1; p + 1 < stops.size(); ++p) {
+            if (expired()) break;
             const int a = stops[p - 1], u = stops[p], b = stops[p + 1];
-            const double here = leg_time(a, u) + leg_time(u, b);
+            const double here = leg(a, u) + leg(u, b);
             int best = -1;
             double best_key = 0.0;
-            const std::vector<int>& pool = near_.empty() ? reachable_ : near_[static_cast<std::size_t>(u)];
+            const std::vector<int>& pool = full_scan_ ? reachable_ : near(u);
             for (int v : pool) {
-                if (node_marks_[static_cast<std::size_t>(v)] == mark) continue;
-                const double t = cur.time - here + leg_time(a, v) + reverse(b).time[static_cast<std::size_t>(v)];
+                if (taken_marks_[static_cast<std::size_t>(v)] == mark) continue;
+                const double t = cur.time - here + leg(a, v) + leg(v, b);
                 if (!(t <= limit)) continue;
                 const double gain = by_score ? score_[static_cast<std::size_t>(v)] - score_[static_cast<std::size_t>(u)] : 0.0;
                 const double key = by_score ? (gain > 0.0 ? gain : (gain == 0.0 && (fill ? t > cur.time : t < cur.time) ? 1e-9 : 0.0))
@@ -605,31 +657,39 @@ void RouteContext::improve(Walk& walk, int rounds, double detour_exponent, const
                 candidate[p] = best;
                 if (try_stops(candidate)) {
                     any = true;
-                    node_marks_[static_cast<std::size_t>(best)] = mark;
+                    for (int v : cur.nodes) taken_marks_[static_cast<std::size_t>(v)] = mark;
                 }
             }
         }
         return any;
     };
 
-    // Relocation (or-opt): move one stop to where it costs least, when that saves time.
+    // Relocation (or-opt): move one stop to where it costs least, when that saves time. Small
+    // graphs try every position; large ones the positions next to the stop's near nodes.
     auto relocate = [&] {
         bool any = false;
-        if (!near_.empty()) return false;  // O(stops²) per pass: large graphs rely on 2-opt and refills
         for (std::size_t p = 1; p + 1 < stops.size(); ++p) {
+            if (expired()) break;
             const int u = stops[p];
-            const double saving = leg_time(stops[p - 1], u) + leg_time(u, stops[p + 1]) -
-                                  leg_time(stops[p - 1], stops[p + 1]);
-            // Positions between stops q and q + 1 of the route without u (neither of them u).
-            const double* to_u = reverse(u).time.data();
-            const double* from_u = forward(u).time.data();
-            double best = saving - 1e-12 * budget_;
+            const double saving = leg(stops[p - 1], u) + leg(u, stops[p + 1]) - leg(stops[p - 1], stops[p + 1]);
+            double best = saving - tiny;
             std::size_t at = 0;  // insert before stops[at] of the current stops
-            for (std::size_t q = 0; q + 1 < stops.size(); ++q) {
-                if (q + 1 == p || q == p) continue;
+            // Between stops q and q + 1 of the route without u (neither of them u).
+            auto gap = [&](std::size_t q) {
+                if (q + 1 >= stops.size() || q + 1 == p || q == p) return;
                 const int a = stops[q], b = stops[q + 1];
-                const double d = to_u[a] + from_u[b] - leg_time(a, b);
+                const double d = leg(a, u) + leg(u, b) - leg(a, b);
                 if (d < best) { best = d; at = q + 1; }
+            };
+            if (full_scan_) {
+                for (std::size_t q = 0; q + 1 < stops.size(); ++q) gap(q);
+            } else {
+                for (int c : near(u)) {
+                    const int q = stop_index_[static_cast<std::size_t>(c)];
+                    if (q < 0) continue;
+                    gap(static_cast<std::size_t>(q));
+                    if (q > 0) gap(static_cast<std::size_t>(q) - 1);
+                }
             }
             if (at == 0) continue;
             std::vector<int> moved = stops;
@@ -647,10 +707,8 @@ void RouteContext::improve(Walk& walk, int rounds, double detour_exponent, const
         std::size_t worst = 0;
         double worst_rank = kInf;
         for (std::size_t p = 1; p + 1 < stops.size(); ++p) {
-            const double saving = leg_time(stops[p - 1], stops[p]) + leg_time(stops[p], stops[p + 1]) -
-                                  leg_time(stops[p - 1], stops[p + 1]);
-            const double rank = by_score ? score_[static_cast<std::size_t>(stops[p])] / std::max(saving, 1e-12 * budget_)
-                                         : -saving;
+            const double saving = leg(stops[p - 1], stops[p]) + leg(stops[p], stops[p + 1]) - leg(stops[p - 1], stops[p + 1]);
+            const double rank = by_score ? score_[static_cast<std::size_t>(stops[p])] / std::max(saving, tiny) : -saving;
             if (rank < worst_rank) { worst_rank = rank; worst = p; }
         }
         if (worst == 0) return false;
@@ -660,15 +718,20 @@ void RouteContext::improve(Walk& walk, int rounds, double detour_exponent, const
         candidate.erase(candidate.begin() + static_cast<std::ptrdiff_t>(worst));
         if (!expand(candidate, trial) || trial.time > limit) return false;
         std::swap(cur, trial);
+        forget_stops();
         stops = candidate;
+        index_stops();
         insertion();
         if (better(cur, saved)) return true;
         cur = saved;
+        forget_stops();
         stops = saved_stops;
+        index_stops();
         return false;
     };
 
     for (int round = 0; rounds < 0 || round < rounds; ++round) {
+        if (expired()) break;
         bool improved = insertion();
         improved = two_opt() || improved;
         improved = relocate() || improved;
@@ -677,17 +740,20 @@ void RouteContext::improve(Walk& walk, int rounds, double detour_exponent, const
         improved = remove_reinsert() || improved;
         if (!improved) break;
     }
+    forget_stops();
     walk = cur;
 }
 
 void RouteContext::perturb_and_improve(Walk& walk, int kicks, std::uint64_t seed,
-                                       const std::function<bool()>& out_of_time) const {
-    improve(walk, -1);
+                                       const std::function<void(const Walk&)>& on_better, double greed) const {
+    const Walk given = walk;
+    improve(walk, -1, greed);
+    if (on_better && better(walk, given)) on_better(walk);
     Rng rng(seed);
     Walk current = walk, trial;
     int last_gain = 0;
     for (int kick = 0; kick < kicks; ++kick) {
-        if (out_of_time && out_of_time()) break;
+        if (expired() || collects_all(walk)) break;
         std::vector<int> stops = stops_of(current);
         const std::vector<int> before = stops;
         const std::size_t interior = stops.size() - 2;
@@ -716,10 +782,11 @@ void RouteContext::perturb_and_improve(Walk& walk, int kicks, std::uint64_t seed
         if (better(current, walk)) {
             walk = current;
             last_gain = kick;
+            if (on_better) on_better(walk);
         } else if (kick % 20 == 19) {
             current = walk;
         }
-        if (kick - last_gain >= kPatience) break;  // stagnant: more kicks rarely pay
+        if (kick - last_gain >= std::max<int>(kPatience, static_cast<int>(stops.size()))) break;  // stagnant: more kicks rarely pay
     }
 }
 

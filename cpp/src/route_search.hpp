@@ -1,15 +1,19 @@
 #pragma once
-// Internals of the route planner: the request's graph as directed adjacency, shortest-path rows
-// (computed on demand and kept), the priority-vector decoder and the local search. Not public.
+// Internals of the route planner: the request's graph as directed adjacency, the leg times
+// between the nodes a route can reach, the priority-vector decoder and the local search. Not
+// public.
+#include <chrono>
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <unordered_map>
 #include <vector>
 
 #include <Eigen/Core>
 
 #include "auvplan/graph.hpp"
 #include "auvplan/route_planner.hpp"
+#include "leg_times.hpp"
 
 namespace auvplan::detail {
 
@@ -48,11 +52,19 @@ public:
     /// by score / detour^detour_exponent; the tabu nodes are left out of its first pass.
     void improve(Walk& walk, int rounds, double detour_exponent = 1.0, const std::vector<int>& tabu = {}) const;
 
-    /// Iterated local search from a walk: `kicks` times, remove one to three random stops from
-    /// the best walk so far, search fully, keep the result when better. Deterministic per seed.
-    /// out_of_time, when given, is asked before each kick.
+    /// Iterated local search from a walk: `kicks` times, remove some random stops from the best
+    /// walk so far, search fully, keep the result when better. Deterministic per seed.
+    /// on_better, when given, is told each better walk.
+    /// The first search inserts with `greed` as improve()'s detour_exponent.
     void perturb_and_improve(Walk& walk, int kicks, std::uint64_t seed,
-                             const std::function<bool()>& out_of_time = nullptr) const;
+                             const std::function<void(const Walk&)>& on_better = nullptr, double greed = 1.0) const;
+    /// The fastest start -> target walk: nothing collected on the way but what lies on it.
+    Walk fastest_walk() const;
+
+    /// The search stops at this moment (every operator asks often), returning the best walk it
+    /// has; the default is never.
+    void set_deadline(std::chrono::steady_clock::time_point deadline) { deadline_ = deadline; }
+    bool expired() const;
 
     /// Lengthens a walk towards the budget without giving up a node: replaces a step a -> b by a
     /// longer path from a to b (which may loop back through a) on edges the walk does not use,
@@ -61,26 +73,35 @@ public:
     /// time_fit objectives call it last. Each search expands at most `expansions` partial paths.
     void lengthen(Walk& walk, int expansions = 20000) const;
 
+    /// Whether no route can be better in its objective's first term: it collects every node a
+    /// route can reach ("score", "score_fill"). The search stops there.
+    bool collects_all(const Walk& walk) const;
+
     /// Lexicographic objective key: lower is better.
     bool better(const Walk& a, const Walk& b) const;
     /// A scalar cost consistent with better() for the optimisers.
     double cost(const Walk& walk) const;
 
 private:
-    struct Arc {
-        int to;
-        int edge;
-        double time;
-    };
+    using Adjacency = std::vector<std::vector<Arc>>;
     struct Row {
         std::vector<double> time;
         std::vector<int> previous;  ///< the node before, on the fastest path
         std::vector<int> edge;      ///< the edge from it
     };
-    /// Fastest times from u (forward) or to u (reverse) over the request's edges.
-    const Row& forward(int u) const;
-    const Row& reverse(int u) const;
-    void dijkstra(int source, bool reverse, Row& row) const;
+    /// Fastest times from source (forward) or to it (backwards) over the request's edges.
+    void dijkstra(int source, bool backwards, Row& row) const;
+    /// A leg's time (inf when there is no path) and its path, by LegTimes' rule; legs it leaves
+    /// to the caller are searched here and kept.
+    double leg(int a, int b) const;
+    bool leg_path(int a, int b, std::vector<int>& nodes, std::vector<int>& edges) const;
+    struct SearchedLeg {
+        double time;
+        std::vector<int> nodes, edges;
+    };
+    const SearchedLeg& searched_leg(int a, int b) const;
+    /// The nodes whose neighbourhoods the local search tries next to v.
+    const std::vector<int>& near(int v) const { return legs_->near(v); }
     /// The walk through the given stops joined by fastest paths; false when an edge would be
     /// used twice or a stop is unreachable.
     bool expand(const std::vector<int>& stops, Walk& out) const;
@@ -95,21 +116,27 @@ private:
     double budget_;
     RouteObjective objective_;
     std::vector<double> score_;
-    std::vector<std::vector<Arc>> out_, in_;
+    // Shared by the copies of a context (one per planning thread): immutable.
+    std::shared_ptr<const Adjacency> out_, in_;
+    std::shared_ptr<const LegTimes> legs_;
     int n_edges_;
     std::vector<double> from_start_, to_target_;
     std::vector<int> reachable_;
     std::vector<int> position_;  ///< index of a node in reachable_, -1 when not reachable
-    /// On large graphs (more reachable nodes than kFullScan), each reachable node's nearest
-    /// reachable nodes: the local search tries a node only next to these. Empty otherwise.
-    std::vector<std::vector<int>> near_;
+    /// Up to kFullScan reachable nodes the local search tries every node everywhere; above, a
+    /// node only next to its nearest.
+    bool full_scan_;
     double tie_weight_;
-    // Caches and scratch marks: a context serves one planning call on one thread.
-    mutable std::vector<std::unique_ptr<Row>> forward_, reverse_;
-    mutable std::vector<int> node_marks_, edge_marks_, scratch_marks_;
-    mutable int node_mark_ = 0, edge_mark_ = 0, scratch_mark_ = 0;
+    double reachable_score_ = 0.0;  ///< the scores of all reachable nodes
+    std::chrono::steady_clock::time_point deadline_ = std::chrono::steady_clock::time_point::max();
+    // Caches and scratch marks: a copy of the context serves one thread.
+    mutable std::unordered_map<std::uint64_t, SearchedLeg> searched_;
+    mutable std::vector<int> node_marks_, edge_marks_, scratch_marks_, taken_marks_;
+    mutable int node_mark_ = 0, edge_mark_ = 0, scratch_mark_ = 0, taken_mark_ = 0;
     mutable std::vector<double> best_detour_;
     mutable std::vector<std::size_t> best_position_;
+    mutable std::vector<int> stop_index_;  ///< a stop's position in the stops being improved
+    mutable bool expired_ = false;
 };
 
 }  // namespace auvplan::detail

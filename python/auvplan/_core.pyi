@@ -445,7 +445,13 @@ class RoutePlannerOptions:
     local_search_rounds: int
     kicks: int
     restarts: int
+    threads: int
     def __init__(self) -> None: ...
+
+class RouteProgress:
+    seconds: float
+    score: float
+    time: float
 
 class Route:
     status: str
@@ -463,6 +469,7 @@ class Route:
     seed: int
     wall_time: float
     log: IterationLog
+    progress: list[RouteProgress]
 
 def _plan_route(graph: OperatingGraph, request: RouteRequest, options: RoutePlannerOptions) -> Route: ...
 def expected_edge_times(

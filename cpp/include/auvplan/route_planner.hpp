@@ -73,17 +73,25 @@ struct RoutePlannerOptions {
     RouteObjective objective = RouteObjective::Score;
     /// Solver options (population, iterations, time limit, seed). The constructor sets the FOA to
     /// population 20 and 60 iterations, and gives NLopt the same evaluation budget.
+    /// settings.foa.time_limit bounds the whole call ("foa", "foa+ls"): each phase stops at the
+    /// deadline and the best route found so far is returned (never one worse than an earlier
+    /// phase's).
     SolverSettings settings;
     /// "foa+ls": FOA generations (each decoded route improved by local search; it replaces
     /// settings.foa.iterations, which is the plain FOA's), local search passes per decoded route,
     /// and the iterated local search that follows: kicks (one to 15 % of the stops removed, then
-    /// a full local search) shared by the chain from the FOA's best and `restarts` chains from
-    /// random routes; a chain stops early after 120 kicks without a better route.
+    /// a full local search) shared by the chain from the FOA's best and `restarts` further
+    /// chains; a chain stops early after max(120, stops) kicks without a better route.
     int memetic_iterations = 6;
     int local_search_rounds = 2;
-    int kicks = 400;
-    /// Further iterated-local-search chains from random routes, sharing the kicks ("foa+ls").
-    int restarts = 2;
+    int kicks = 2000;
+    /// Further iterated-local-search chains, sharing the kicks ("foa+ls"): each starts from the
+    /// empty route filled by insertion with a greed of its own (score / detour^g, g = 0, 0.5,
+    /// 0.25, 1, 2 in turn).
+    int restarts = 4;
+    /// Workers that run the chains ("foa+ls"), each on a core of its own. The result for a seed
+    /// does not depend on it unless the time limit cuts the search short.
+    int threads = 1;
     RoutePlannerOptions();
     void validate() const;
 };
@@ -93,6 +101,13 @@ enum class RouteStatus {
     Infeasible,  ///< even the fastest start -> target path exceeds the budget (or there is none)
 };
 std::string to_string(RouteStatus status);
+
+/// The best route so far at a moment of the search.
+struct RouteProgress {
+    double seconds = 0.0;  ///< since the call began
+    double score = 0.0;
+    double time = 0.0;     ///< the route's T_R (s)
+};
 
 struct Route {
     RouteStatus status = RouteStatus::Infeasible;
@@ -110,6 +125,8 @@ struct Route {
     std::uint64_t seed = 0;
     double wall_time = 0.0;              ///< s
     IterationLog log;
+    /// Each better route ("foa+ls": the FOA's best, then every gain of the local search), in order.
+    std::vector<RouteProgress> progress;
 };
 
 class RoutePlanner {

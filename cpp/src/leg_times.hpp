@@ -1,0 +1,75 @@
+#pragma once
+// The times of the legs a route is made of, between the nodes a route can reach. Not public.
+//
+// A leg a -> b takes the fastest path over the request's edges when b is among the `near`
+// nearest nodes of a by time (a bounded Dijkstra from every node finds them: n log n in all,
+// where full rows were n² in time and memory and a 10 000-waypoint survey line took gigabytes),
+// the direct edge when there is one, and otherwise the fastest path found by a search of its own
+// (the caller's, see RouteContext). The rule does not depend on what was asked before, so every
+// leg has one time and one path. Up to kDense reachable nodes all legs' times are kept in a
+// dense table (the local search looks legs up millions of times; the third rule's by a full
+// search per row). Immutable after construction: planning threads share one.
+#include <cstddef>
+#include <limits>
+#include <vector>
+
+namespace auvplan::detail {
+
+/// A directed edge of the request: to its head, its index in the graph, its time.
+struct Arc {
+    int to;
+    int edge;
+    double time;
+};
+
+class LegTimes {
+public:
+    /// Up to this many reachable nodes the table is dense (kDense² doubles: 72 MB).
+    static constexpr std::size_t kDense = 3000;
+    /// What time() answers for a leg that needs a search of its own.
+    static constexpr double kUnknown = -1.0;
+
+    /// out: the arcs of every node; reachable: the nodes a route can use, position: each node's
+    /// index in it (-1 when not reachable). Paths use reachable nodes only (no route passes
+    /// through any other).
+    LegTimes(const std::vector<std::vector<Arc>>& out, const std::vector<int>& reachable, const std::vector<int>& position,
+             std::size_t near);
+
+    /// The leg's time: 0 for a == b, inf when there is no path. Without a dense table, kUnknown
+    /// when b is neither near a nor joined to it by an edge (the caller searches).
+    double time(int a, int b) const {
+        if (a == b) return 0.0;
+        const int pa = position_[static_cast<std::size_t>(a)], pb = position_[static_cast<std::size_t>(b)];
+        if (pa < 0 || pb < 0) return kUnknown;
+        if (!dense_.empty()) return dense_[static_cast<std::size_t>(pa) * r_ + static_cast<std::size_t>(pb)];
+        return sparse_time(a, b);
+    }
+    /// Appends the leg's nodes after a (b last) and their edges when b is near a or joined to it
+    /// by an edge; false otherwise (the caller searches).
+    bool path(int a, int b, std::vector<int>& nodes, std::vector<int>& edges) const;
+    /// The reachable nodes nearest to v by time (v excluded), nearest first.
+    const std::vector<int>& near(int v) const { return near_[static_cast<std::size_t>(position_[static_cast<std::size_t>(v)])]; }
+    /// Whether every leg is one read (up to kDense reachable nodes).
+    bool dense() const { return !dense_.empty(); }
+
+private:
+    struct Settled {
+        int node;
+        int previous;  ///< the node before on the fastest path from the table's source (-1 at it)
+        int edge;
+        double time;
+    };
+    double sparse_time(int a, int b) const;
+    const Settled* settled(int a, int b) const;
+    const Arc* direct(int a, int b) const;
+
+    std::vector<int> position_;
+    std::size_t r_;
+    std::vector<std::vector<Arc>> arcs_;       ///< per reachable position: arcs to reachable nodes, by head
+    std::vector<std::vector<Settled>> table_;  ///< per reachable position: the near nodes' paths, by node
+    std::vector<std::vector<int>> near_;
+    std::vector<double> dense_;                ///< r x r by position, or empty
+    std::vector<int> single_;                  ///< with dense_: the edge of a one-edge leg, else -1
+};
+
+}  // namespace auvplan::detail
