@@ -10,8 +10,12 @@
    OR-Tools.
 3. Scale: seeded random operating graphs (k = 4 nearest) of 100, 1 000 and 10 000 nodes with budgets
    that allow routes of about 10, 50 and 200 nodes: plan time and score.
+4. OPLib (../shared/benchmarks/oplib, or --oplib DIR): gen1, gen2 and a derived gen3 up to 2 392 nodes
+   against EA4OP's stored scores, OR-Tools beside up to 400 nodes, per size band; the time growth; the
+   time limit and 1 against 2 threads on large instances; a convergence figure
+   (results/routes_convergence.png). --oplib-set quick (default) | all | none.
 
-Usage: python benchmarks/routes.py [--quick] [--out benchmarks/results/routes.md]
+Usage: python benchmarks/routes.py [--quick] [--oplib-set all] [--out benchmarks/results/routes.md]
 OR-Tools is a benchmark-only extra (pip install ortools); without it its columns are skipped.
 """
 
@@ -31,6 +35,7 @@ import auvplan as ap
 
 HERE = Path(__file__).resolve().parent
 DEFAULT_INSTANCES = HERE.parent.parent / "shared" / "benchmarks" / "orienteering"
+DEFAULT_OPLIB = HERE.parent.parent / "shared" / "benchmarks" / "oplib"
 UNIT = ap.Vehicle.unconstrained(1.0)
 
 
@@ -54,19 +59,26 @@ def route_length(pts: np.ndarray, nodes) -> float:
 
 
 def ortools_op(pts, scores, start, end, tmax, strategy: str, seconds: float = 1.0):
-    """Orienteering with OR-Tools routing: the score of the route it finds and its wall time."""
+    """Orienteering with OR-Tools routing on Euclidean points: the score, its wall time, the route."""
+    dist = np.linalg.norm(pts[:, None, :] - pts[None, :, :], axis=2)
+    return ortools_on_matrix(dist, scores, start, end, tmax, strategy, seconds)
+
+
+def ortools_on_matrix(dist, scores, start, end, tmax, strategy: str, seconds: float = 1.0):
+    """Orienteering with OR-Tools routing (optional nodes as disjunctions with the score as penalty,
+    the budget as a dimension, guided local search) on a distance matrix."""
     from ortools.constraint_solver import pywrapcp, routing_enums_pb2
 
-    n = len(pts)
+    n = len(dist)
     scale = 10000.0  # integer arc lengths, rounded up: a route OR-Tools accepts fits the real budget
-    dist = np.ceil(np.linalg.norm(pts[:, None, :] - pts[None, :, :], axis=2) * scale).astype(np.int64)
+    arcs = np.ceil(np.asarray(dist) * scale).astype(np.int64)
     manager = pywrapcp.RoutingIndexManager(n, 1, [start], [end])
     routing = pywrapcp.RoutingModel(manager)
     transit = routing.RegisterTransitCallback(
-        lambda i, j: int(dist[manager.IndexToNode(i), manager.IndexToNode(j)]))
+        lambda i, j: int(arcs[manager.IndexToNode(i), manager.IndexToNode(j)]))
     routing.SetArcCostEvaluatorOfAllVehicles(transit)
     routing.AddDimension(transit, 0, int(math.floor(tmax * scale)), True, "time")
-    big = int(dist.sum()) + 1  # any score outweighs any length
+    big = int(arcs.sum()) + 1  # any score outweighs any length
     for v in range(n):
         if v not in (start, end):
             routing.AddDisjunction([manager.NodeToIndex(v)], int(scores[v]) * big)
@@ -84,7 +96,8 @@ def ortools_op(pts, scores, start, end, tmax, strategy: str, seconds: float = 1.
         nodes.append(manager.IndexToNode(index))
         index = solution.Value(routing.NextVar(index))
     nodes.append(manager.IndexToNode(index))
-    assert route_length(pts, nodes) <= tmax * (1 + 1e-9)
+    length = float(sum(dist[a][b] for a, b in zip(nodes, nodes[1:])))
+    assert length <= tmax * (1 + 1e-9)
     return float(scores[sorted(set(nodes))].sum()), sec, nodes
 
 
@@ -224,11 +237,192 @@ def scale(quick: bool, lines: list):
               "`Vehicle.paper()`, paper edge times, default solver.", ""] + table + [""]
 
 
+BANDS = [(0, 100, "<= 100"), (101, 200, "101-200"), (201, 400, "201-400"), (401, 1000, "401-1 000"),
+         (1001, 2500, "1 001-2 500")]
+
+
+def band_of(n: int) -> str:
+    return next(name for lo, hi, name in BANDS if lo <= n <= hi)
+
+
+def oplib_instances(root: Path, which: str):
+    """The OPLib instances of the study: gen1 and gen2 as shared, gen3 derived from gen1 (oplib.py).
+    quick: up to 400 nodes every third instance by size, and three larger ones, per generation."""
+    import oplib
+
+    refs = {r["instance"]: r for r in csv.DictReader((root / "reference_scores.csv").open())}
+    rows = sorted(refs.values(), key=lambda r: (int(r["n"]), r["instance"]))
+    out = []
+    for gen in ("gen1", "gen2", "gen3"):
+        source = "gen1" if gen == "gen3" else gen
+        mine = [r for r in rows if r["gen"] == source]
+        if which == "quick":
+            small = [r for r in mine if int(r["n"]) <= 400][::3]
+            large = [r for r in mine if int(r["n"]) > 400]
+            mine = small + [large[len(large) // 4], large[len(large) // 2], large[-1]]
+        for r in mine:
+            inst = oplib.read(root / "instances" / source / f"{r['instance']}.oplib", source)
+            ref = float(r["ea4op_score"]) if gen != "gen3" else None
+            if gen == "gen3":
+                inst = oplib.generation3(inst)
+            out.append((r["instance"].replace(source, gen), inst, ref))
+    return out
+
+
+def plan_oplib(inst, **options):
+    import oplib
+
+    graph, times = oplib.as_request(inst)
+    t0 = time.perf_counter()
+    r = ap.plan_route(graph, inst.depot, inst.depot, inst.cost_limit, edge_times=times, **options)
+    sec = time.perf_counter() - t0
+    assert r.status == "feasible", r.message
+    assert ap.check_route(graph, r.nodes, inst.depot, inst.depot, inst.cost_limit, edge_times=times) == ""
+    assert oplib.route_length(inst, r.nodes) <= inst.cost_limit
+    return r, sec
+
+
+def growth_exponents(points):
+    """Slopes of log(median time) over log(median n) between consecutive size bands, and overall."""
+    by_band = {}
+    for n, sec in points:
+        by_band.setdefault(band_of(n), []).append((n, sec))
+    meds = [(statistics.median(n for n, _ in v), statistics.median(t for _, t in v))
+            for name in [b[2] for b in BANDS] if (v := by_band.get(name))]
+    slopes = [math.log(t2 / t1) / math.log(n2 / n1) for (n1, t1), (n2, t2) in zip(meds, meds[1:])]
+    xs = np.log([n for n, _ in points])
+    ys = np.log([t for _, t in points])
+    overall = float(np.polyfit(xs, ys, 1)[0])
+    return meds, slopes, overall
+
+
+def oplib_study(root: Path, which: str, lines: list, figure: Path):
+    """Section 4: OPLib against EA4OP's stored scores, OR-Tools beside (up to 400 nodes, the same
+    wall time as auvplan's, at least 1 s), the time growth, the time limit, threads, convergence."""
+    if not (root / "reference_scores.csv").exists():
+        lines += ["## 4. OPLib", "", f"Skipped: {root} is not there (../shared/benchmarks/oplib).", ""]
+        print(f"OPLib skipped: {root} not found", flush=True)
+        return
+    ortools = have_ortools()
+    results = []
+    for name, inst, ref in oplib_instances(root, which):
+        r, sec = plan_oplib(inst)
+        entry = {"name": name, "gen": inst.generation, "n": inst.n, "ref": ref, "score": r.score, "sec": sec,
+                 "inst": inst}
+        if ortools and inst.n <= 400:
+            entry["ortools"] = ortools_on_matrix(inst.distances, inst.scores, inst.depot, inst.depot,
+                                                 inst.cost_limit, "PARALLEL_CHEAPEST_INSERTION", max(1.0, sec))[0]
+        results.append(entry)
+        print(f"{name}: n {inst.n}, score {r.score:g} (EA4OP {ref if ref is not None else '-'}"
+              f"{', OR-Tools %g' % entry['ortools'] if 'ortools' in entry else ''}) in {sec:.2f} s", flush=True)
+    lines += ["## 4. OPLib (Kobeaga, Merino & Lozano's set) against EA4OP", "",
+              f"{'All' if which == 'all' else 'A quick subset of the'} OPLib instances of ../shared/benchmarks/oplib "
+              "(gen1: unit scores, gen2: pseudo-random scores, gen3: scores growing with the distance from the depot, "
+              "derived from the gen1 files by OPLib's formula; no EA4OP score is shared for it), default settings, "
+              "seed 0, one thread. Gap = (EA4OP - auvplan) / EA4OP; negative: auvplan's route scores more. Every "
+              "route is checked against the TSPLIB distances and the cost limit.", "",
+              "| generation | nodes | instances | mean gap | max gap | at or above EA4OP | median s | max s | "
+              "at least OR-Tools |",
+              "|---|---|---|---|---|---|---|---|---|"]
+    for gen in ("gen1", "gen2", "gen3"):
+        for lo, hi, band in BANDS:
+            rows = [e for e in results if e["gen"] == gen and lo <= e["n"] <= hi]
+            if not rows:
+                continue
+            secs = [e["sec"] for e in rows]
+            with_ref = [e for e in rows if e["ref"]]
+            gaps = [(e["ref"] - e["score"]) / e["ref"] for e in with_ref]
+            gap_cells = (f"{100 * statistics.mean(gaps):.2f} % | {100 * max(gaps):.2f} % | "
+                         f"{sum(g <= 1e-12 for g in gaps)}/{len(gaps)}") if gaps else "- | - | -"
+            versus = [e for e in rows if "ortools" in e]
+            ort = f"{sum(e['score'] >= e['ortools'] for e in versus)}/{len(versus)}" if versus else "-"
+            lines.append(f"| {gen} | {band} | {len(rows)} | {gap_cells} | {statistics.median(secs):.2f} | "
+                         f"{max(secs):.2f} | {ort} |")
+    lines.append("")
+    for lo_hi in ((0, 400), (0, 2500)):
+        rows = [e for e in results if e["ref"] and lo_hi[0] <= e["n"] <= lo_hi[1]]
+        if rows:
+            gaps = [(e["ref"] - e["score"]) / e["ref"] for e in rows]
+            lines.append(f"- gen1 and gen2 up to {lo_hi[1]} nodes: mean gap {100 * statistics.mean(gaps):.2f} %, "
+                         f"at or above EA4OP on {sum(g <= 1e-12 for g in gaps)}/{len(gaps)} "
+                         f"({100 * sum(g <= 1e-12 for g in gaps) / len(gaps):.0f} %), median time "
+                         f"{statistics.median(e['sec'] for e in rows):.2f} s.")
+    beaten = [e for e in results if e["ref"] and e["score"] > e["ref"]]
+    lines.append(f"- Above EA4OP's stored score on {len(beaten)} instances: " +
+                 (", ".join(f"{e['name']} ({e['score']:g} vs {e['ref']:g})" for e in beaten) or "none") + ".")
+    versus = [e for e in results if "ortools" in e]
+    if versus:
+        worse = [e for e in versus if e["score"] < e["ortools"]]
+        lines.append(f"- OR-Tools (routing with disjunctions, guided local search, the same wall time, at least 1 s; "
+                     f"up to 400 nodes): auvplan scores at least as much on {len(versus) - len(worse)}/{len(versus)}"
+                     + ("; less on " + ", ".join(f"{e['name']} ({e['score']:g} vs {e['ortools']:g})" for e in worse)
+                        if worse else "") + ".")
+    meds, slopes, overall = growth_exponents([(e["n"], e["sec"]) for e in results])
+    lines += ["", "Time growth (median time per size band, default effort): " +
+              ", ".join(f"{n:.0f} nodes {t:.2f} s" for n, t in meds) + "; exponents between bands " +
+              ", ".join(f"{s:.2f}" for s in slopes) + f"; least-squares fit over all instances: time ~ n^{overall:.2f}.",
+              ""]
+    time_limit_and_threads(results, lines, figure)
+
+
+def time_limit_and_threads(results, lines: list, figure: Path):
+    """The time limit held on the largest instances, 1 against 2 threads in the same wall time, and the
+    convergence (best score over time) as a figure."""
+    large = sorted((e for e in results if e["ref"] and e["n"] > 400), key=lambda e: e["n"])
+    if not large:
+        return
+    picks = large[:: max(1, len(large) // 4)][:4]
+    lines += ["### Time limit and threads", "",
+              "Large instances with `time_limit` = 5 s and an effort no 5 s can finish (kicks = 10^7, restarts = "
+              "1 000): the whole call's wall time, and the score with 1 and 2 threads (this machine has 2 cores).", "",
+              "| instance | nodes | threads | wall s | score | gap to EA4OP |", "|---|---|---|---|---|---|"]
+    curves = []
+    gaps = {1: [], 2: []}
+    for e in picks:
+        inst = e["inst"]
+        for threads in (1, 2):
+            r, sec = plan_oplib(inst, time_limit=5.0, kicks=10_000_000, restarts=1000, threads=threads)
+            gap = (e["ref"] - r.score) / e["ref"]
+            gaps[threads].append(gap)
+            lines.append(f"| {e['name']} | {e['n']} | {threads} | {sec:.2f} | {r.score:g} | {100 * gap:.2f} % |")
+            curves.append((e["name"], threads, [(p.seconds, p.score / e["ref"]) for p in r.progress]))
+            print(f"{e['name']} threads {threads}: {r.score:g} in {sec:.2f} s", flush=True)
+    lines += ["", f"Mean gap at 5 s: {100 * statistics.mean(gaps[1]):.2f} % with 1 thread, "
+              f"{100 * statistics.mean(gaps[2]):.2f} % with 2.", ""]
+    try:
+        import matplotlib
+
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+    except ImportError:
+        return
+    fig, ax = plt.subplots(figsize=(7, 4))
+    for (name, threads, pts), colour in zip(curves, [c for c in plt.rcParams["axes.prop_cycle"].by_key()["color"]
+                                                     for _ in (1, 2)]):
+        if pts:
+            xs, ys = zip(*pts)
+            ax.step(xs, ys, where="post", color=colour, linestyle="-" if threads == 1 else "--",
+                    label=f"{name}, {threads} thread{'s' if threads > 1 else ''}")
+    ax.axhline(1.0, color="grey", linewidth=0.8)
+    ax.set_xlabel("wall time (s)")
+    ax.set_ylabel("best score / EA4OP's score")
+    ax.set_title("Route planner convergence on OPLib (time_limit 5 s)")
+    ax.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(figure, dpi=120)
+    lines += [f"![convergence]({figure.name})", "",
+              "Best score over time (Route.progress) for each instance above, as a share of EA4OP's score; solid: "
+              "1 thread, dashed: 2 threads.", ""]
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--instances", type=Path, default=DEFAULT_INSTANCES)
     parser.add_argument("--quick", action="store_true", help="a subset, for a smoke run")
     parser.add_argument("--out", type=Path, default=HERE / "results" / "routes.md")
+    parser.add_argument("--oplib", type=Path, default=DEFAULT_OPLIB, help="the OPLib folder")
+    parser.add_argument("--oplib-set", choices=["quick", "all", "none"], default="quick",
+                        help="which OPLib instances (section 4): a quick subset (default), all, or none")
     args = parser.parse_args()
     versions = f"auvplan {ap.__version__}, numpy {np.__version__}, Python {platform.python_version()}"
     if have_ortools():
@@ -242,6 +436,8 @@ def main() -> None:
     if have_ortools():
         lines += versus_ortools(classic + random, "all the instances of sections 1 and 2")
     scale(args.quick, lines)
+    if args.oplib_set != "none":
+        oplib_study(args.oplib, args.oplib_set, lines, args.out.with_name("routes_convergence.png"))
     text = "\n".join(lines)
     print(text)
     args.out.parent.mkdir(parents=True, exist_ok=True)

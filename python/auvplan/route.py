@@ -101,9 +101,12 @@ def plan_route(
         priority-vector FOA alone) or "nlopt:<ALGORITHM>" over the same priority vectors.
     Re-planning: any start node and remaining budget, ``removed_edges`` (edge indices or node
         pairs already flown) and ``collected`` nodes (their scores not counted again).
-    options: population, iterations (the plain FOA's), time_limit, memetic_iterations,
-        local_search_rounds, kicks, restarts, and NLopt's max_evaluations, xtol_rel, ftol_rel,
-        population, log_interval, callback.
+    options: population, iterations (the plain FOA's), time_limit (seconds: bounds the whole call;
+        the best route found by then is returned), memetic_iterations, local_search_rounds, kicks,
+        restarts, threads (workers for the local search's chains; the result for a seed does not
+        depend on it unless the time limit cuts the search short), and NLopt's max_evaluations,
+        xtol_rel, ftol_rel, population, log_interval, callback (the FOA's, per iteration).
+    The route's ``progress`` lists every better route found, with its time since the call began.
 
     An impossible request (the fastest start -> target path exceeds the budget, or there is none)
     returns status "infeasible" with a message and no nodes; bad input raises ValueError.

@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <functional>
+#include <random>
 #include <set>
 
 using namespace auvplan;
@@ -361,4 +362,133 @@ TEST(RoutePlanner, AnEdgeAcrossACurrentBarrierTakesTheWayRound) {
     EXPECT_LE(t(0, 0), 1.10 * forth);
     EXPECT_TRUE(std::isfinite(t(0, 1)));
     EXPECT_TRUE(dropped_edges(g, t, v, &field).empty());
+}
+
+namespace {
+/// A complete graph on the given points (Euclidean times at speed 1), as the OPLib instances are.
+OperatingGraph complete_graph(const Eigen::MatrixX2d& xy, const Eigen::VectorXd& scores) {
+    const int n = static_cast<int>(xy.rows());
+    Eigen::MatrixX3d pos = Eigen::MatrixX3d::Zero(n, 3);
+    pos.leftCols(2) = xy;
+    Eigen::MatrixX2i edges(n * (n - 1) / 2, 2);
+    int k = 0;
+    for (int i = 0; i < n; ++i)
+        for (int j = i + 1; j < n; ++j) edges.row(k++) << i, j;
+    return OperatingGraph(pos, edges, scores);
+}
+
+/// OPLib's second-generation scores: 1 + (7141 i + 73) mod 100.
+Eigen::VectorXd oplib_gen2_scores(int n) {
+    Eigen::VectorXd scores(n);
+    for (int i = 0; i < n; ++i) scores(i) = 1.0 + (7141 * i + 73) % 100;
+    return scores;
+}
+
+Eigen::MatrixX2d uniform_points(int n, double side, std::uint64_t seed) {
+    std::mt19937_64 rng(seed);
+    Eigen::MatrixX2d xy(n, 2);
+    for (int i = 0; i < n; ++i) xy.row(i) << side * (rng() >> 11) * 0x1.0p-53, side * (rng() >> 11) * 0x1.0p-53;
+    return xy;
+}
+}  // namespace
+
+TEST(RoutePlanner, ARemoteClusterOfHighScoresIsFound) {
+    // OPLib's third generation in miniature: 60 nodes of score 1 round the depot, 60 of score 10
+    // in a cluster 1 000 m away; the budget reaches the far cluster with 500 m to tour it. Any
+    // route that stays home scores at most 61; the far cluster holds 600.
+    Eigen::MatrixX2d xy(121, 2);
+    Eigen::VectorXd scores(121);
+    xy.row(0) << 0.0, 0.0;
+    scores(0) = 0.0;
+    const Eigen::MatrixX2d home = uniform_points(60, 200.0, 1), far = uniform_points(60, 200.0, 2);
+    for (int i = 0; i < 60; ++i) {
+        xy.row(1 + i) = home.row(i) - Eigen::RowVector2d(100.0, 100.0);
+        scores(1 + i) = 1.0;
+        xy.row(61 + i) = far.row(i) + Eigen::RowVector2d(1000.0, -100.0);
+        scores(61 + i) = 10.0;
+    }
+    const OperatingGraph g = complete_graph(xy, scores);
+    const RouteRequest r = request_for(g, 0, 0, 2600.0);
+    const Route route = plan_route(g, r, seeded(0));
+    expect_valid(g, r, route);
+    EXPECT_GT(route.score, 300.0);
+}
+
+TEST(RoutePlanner, EveryScoreStructureGivesValidRoutesOnLargeGraphs) {
+    // Unit, random, growing with the distance from the depot, and clustered scores on 160 nodes
+    // (the neighbour-list search), a round trip and a start != target each.
+    const int n = 160;
+    const Eigen::MatrixX2d xy = uniform_points(n, 1000.0, 7);
+    std::mt19937_64 rng(3);
+    for (int structure = 0; structure < 4; ++structure) {
+        Eigen::VectorXd scores(n);
+        for (int i = 0; i < n; ++i) {
+            const double d = (xy.row(i) - xy.row(0)).norm();
+            scores(i) = structure == 0 ? 1.0 : structure == 1 ? 1.0 + static_cast<double>(rng() % 100)
+                        : structure == 2 ? 1.0 + std::floor(99.0 * d / 1400.0) : (xy(i, 0) > 700.0 ? 50.0 : 1.0);
+        }
+        const OperatingGraph g = complete_graph(xy, scores);
+        for (const auto& [start, target] : {std::pair{0, 0}, std::pair{0, n - 1}}) {
+            const RouteRequest r = request_for(g, start, target, 2000.0);
+            expect_valid(g, r, plan_route(g, r, seeded(1)));
+        }
+    }
+}
+
+TEST(RoutePlanner, SparseGraphsBeyondTheDenseTableGiveValidRoutes) {
+    // 3 500 nodes joined to their 4 nearest: more reachable nodes than the dense leg table holds,
+    // so legs come from the near tables, the edges and searches of their own.
+    RandomGraphOptions go;
+    go.n_nodes = 3500;
+    go.extent_x = go.extent_y = 90000.0;
+    go.seed = 5;
+    const OperatingGraph g = OperatingGraph::random(go);
+    RouteRequest r = request_for(g, 0, 1, 1.0);
+    r.budget = 3.0 * (g.shortest_times(0, g.edge_time_table(r.edge_times))[1] + 20000.0);
+    const Route route = plan_route(g, r, seeded(2));
+    expect_valid(g, r, route);
+    EXPECT_GT(route.nodes.size(), 20u);
+}
+
+TEST(RoutePlanner, ThreadsDoNotChangeTheResult) {
+    const int n = 250;
+    const Eigen::MatrixX2d xy = uniform_points(n, 1000.0, 11);
+    const Eigen::VectorXd scores = oplib_gen2_scores(n);
+    const OperatingGraph g = complete_graph(xy, scores);
+    const RouteRequest r = request_for(g, 0, 0, 3000.0);
+    RoutePlannerOptions one = seeded(4), two = seeded(4);
+    two.threads = 2;
+    const Route a = plan_route(g, r, one), b = plan_route(g, r, one), c = plan_route(g, r, two);
+    expect_valid(g, r, a);
+    EXPECT_EQ(a.nodes, b.nodes);
+    EXPECT_EQ(a.nodes, c.nodes);
+    EXPECT_EQ(a.time, c.time);
+}
+
+TEST(RoutePlanner, TheTimeLimitBoundsTheWholeCallAndKeepsTheBest) {
+    // 1 200 nodes, an effort no machine finishes in seconds (10^8 kicks, 1 000 chains) and a limit
+    // of 1.5 s: the call returns near the limit with a valid route no worse than any it reported.
+    // The bound is loose (set-up under sanitizers is slow): the call must not run on for minutes.
+    const int n = 1200;
+    const Eigen::MatrixX2d xy = uniform_points(n, 1000.0, 13);
+    const Eigen::VectorXd scores = oplib_gen2_scores(n);
+    const OperatingGraph g = complete_graph(xy, scores);
+    const RouteRequest r = request_for(g, 0, 0, 6000.0);
+    RoutePlannerOptions o = seeded(0);
+    o.kicks = 100000000;
+    o.restarts = 1000;
+    o.settings.foa.time_limit = 1e-3;
+    const Route quick = plan_route(g, r, o);  // set-up and one construction: the floor
+    expect_valid(g, r, quick);
+    o.settings.foa.time_limit = 1.5;
+    const Route route = plan_route(g, r, o);
+    expect_valid(g, r, route);
+    EXPECT_LE(route.wall_time, 1.5 + 3.0 * quick.wall_time + 1.0);
+    ASSERT_FALSE(route.progress.empty());
+    for (std::size_t k = 1; k < route.progress.size(); ++k) {
+        EXPECT_GE(route.progress[k].score, route.progress[k - 1].score);
+        EXPECT_GE(route.progress[k].seconds, route.progress[k - 1].seconds);
+    }
+    EXPECT_EQ(route.progress.back().score, route.score);
+    EXPECT_GE(route.score, quick.score);
 }

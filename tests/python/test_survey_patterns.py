@@ -44,6 +44,7 @@ PATTERNS = {
     "300 on a line, 1 micrometre jitter": line(300, 1e-6),
     "lawn-mower 12 x 25": lawn_mower(12, 25),
     "circle of 400": circle(400),
+    "10 000 on a line": line(10000),
     "every point three times": np.repeat(line(100), 3, axis=0),
     "all 200 at one spot but the ends": np.vstack([[0.0, 0.0], np.full((198, 2), 5000.0), [10000.0, 0.0]]),
 }
