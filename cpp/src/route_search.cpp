@@ -152,11 +152,6 @@ const RouteContext::SearchedLeg& RouteContext::searched_leg(int a, int b) const 
     return searched_.emplace(key, std::move(leg)).first->second;
 }
 
-double RouteContext::leg(int a, int b) const {
-    const double t = legs_->time(a, b);
-    return t != LegTimes::kUnknown ? t : searched_leg(a, b).time;
-}
-
 bool RouteContext::leg_path(int a, int b, std::vector<int>& nodes, std::vector<int>& edges) const {
     if (legs_->path(a, b, nodes, edges)) return true;
     const SearchedLeg& leg = searched_leg(a, b);
@@ -514,9 +509,16 @@ void RouteContext::improve(Walk& walk, int rounds, double detour_exponent, const
                     if (wanted(v)) offer(v, p);
                 return;
             }
-            for (int end : {stops[p], stops[p + 1]})
-                for (int v : near(end))
-                    if (wanted(v)) offer(v, p);
+            // A detour is at least leg(a, v) - leg(a, b): nodes past the slack cannot fit (and
+            // the slack only shrinks while this insertion runs). near(a) is by leg(a, v).
+            const int a = stops[p], b = stops[p + 1];
+            const double reach = limit - cur.time + leg(a, b);
+            for (int v : near(a)) {
+                if (leg(a, v) > reach) break;
+                if (wanted(v)) offer(v, p);
+            }
+            for (int v : near(b))
+                if (wanted(v) && leg(a, v) <= reach) offer(v, p);
         };
         // A node's cheapest gap again, after the one it had was used by another node.
         auto rescan = [&](int v) {
@@ -664,39 +666,57 @@ void RouteContext::improve(Walk& walk, int rounds, double detour_exponent, const
         return any;
     };
 
-    // Relocation (or-opt): move one stop to where it costs least, when that saves time. Small
-    // graphs try every position; large ones the positions next to the stop's near nodes.
+    // Relocation (or-opt): move a run of one to three stops, either way round, to the gap where it
+    // costs least, when that saves time. Small graphs try every gap; large ones the gaps next to
+    // the near nodes of the run's ends.
     auto relocate = [&] {
         bool any = false;
-        for (std::size_t p = 1; p + 1 < stops.size(); ++p) {
-            if (expired()) break;
-            const int u = stops[p];
-            const double saving = leg(stops[p - 1], u) + leg(u, stops[p + 1]) - leg(stops[p - 1], stops[p + 1]);
-            double best = saving - tiny;
-            std::size_t at = 0;  // insert before stops[at] of the current stops
-            // Between stops q and q + 1 of the route without u (neither of them u).
-            auto gap = [&](std::size_t q) {
-                if (q + 1 >= stops.size() || q + 1 == p || q == p) return;
-                const int a = stops[q], b = stops[q + 1];
-                const double d = leg(a, u) + leg(u, b) - leg(a, b);
-                if (d < best) { best = d; at = q + 1; }
-            };
-            if (full_scan_) {
-                for (std::size_t q = 0; q + 1 < stops.size(); ++q) gap(q);
-            } else {
-                for (int c : near(u)) {
-                    const int q = stop_index_[static_cast<std::size_t>(c)];
-                    if (q < 0) continue;
-                    gap(static_cast<std::size_t>(q));
-                    if (q > 0) gap(static_cast<std::size_t>(q) - 1);
+        for (std::size_t length = 1; length <= 3; ++length)
+            for (std::size_t p = 1; p + length < stops.size(); ++p) {
+                if (expired()) return any;
+                const std::size_t last = p + length - 1;  // the run is stops[p..last]
+                const int first_stop = stops[p], last_stop = stops[last];
+                double inside = 0.0, inside_back = 0.0;
+                for (std::size_t q = p; q < last; ++q) {
+                    inside += leg(stops[q], stops[q + 1]);
+                    inside_back += leg(stops[q + 1], stops[q]);
                 }
+                const double saving = leg(stops[p - 1], first_stop) + inside + leg(last_stop, stops[last + 1]) -
+                                      leg(stops[p - 1], stops[last + 1]);
+                double best = saving - tiny;
+                std::size_t at = 0;  // the gap after stops[at - 1], in the current stops
+                bool backwards = false;
+                // Between stops q and q + 1, both outside the run.
+                auto gap = [&](std::size_t q) {
+                    if (q + 1 >= stops.size() || (q + 1 >= p && q <= last)) return;
+                    const int a = stops[q], b = stops[q + 1];
+                    const double ab = leg(a, b);
+                    const double ahead = leg(a, first_stop) + inside + leg(last_stop, b) - ab;
+                    const double back = leg(a, last_stop) + inside_back + leg(first_stop, b) - ab;
+                    if (ahead < best) best = ahead, at = q + 1, backwards = false;
+                    if (length > 1 && back < best) best = back, at = q + 1, backwards = true;
+                };
+                if (full_scan_) {
+                    for (std::size_t q = 0; q + 1 < stops.size(); ++q) gap(q);
+                } else {
+                    for (int end : {first_stop, last_stop})
+                        for (int c : near(end)) {
+                            const int q = stop_index_[static_cast<std::size_t>(c)];
+                            if (q < 0) continue;
+                            gap(static_cast<std::size_t>(q));
+                            if (q > 0) gap(static_cast<std::size_t>(q) - 1);
+                        }
+                }
+                if (at == 0) continue;
+                std::vector<int> run(stops.begin() + static_cast<std::ptrdiff_t>(p),
+                                     stops.begin() + static_cast<std::ptrdiff_t>(last) + 1);
+                if (backwards) std::reverse(run.begin(), run.end());
+                std::vector<int> moved = stops;
+                moved.erase(moved.begin() + static_cast<std::ptrdiff_t>(p), moved.begin() + static_cast<std::ptrdiff_t>(last) + 1);
+                const std::size_t where = at > last ? at - length : at;
+                moved.insert(moved.begin() + static_cast<std::ptrdiff_t>(where), run.begin(), run.end());
+                if (try_stops(moved)) any = true;
             }
-            if (at == 0) continue;
-            std::vector<int> moved = stops;
-            moved.erase(moved.begin() + static_cast<std::ptrdiff_t>(p));
-            moved.insert(moved.begin() + static_cast<std::ptrdiff_t>(at > p ? at - 1 : at), u);
-            if (try_stops(moved)) any = true;
-        }
         return any;
     };
 
@@ -770,8 +790,9 @@ void RouteContext::perturb_and_improve(Walk& walk, int kicks, std::uint64_t seed
                 stops.erase(stops.begin() + 1 + static_cast<std::ptrdiff_t>(rng.index(stops.size() - 2)));
         }
         if (!expand(stops, trial) || trial.time > budget_ * (1 + kSlack)) continue;
-        // Refill with a randomly chosen greed: score per second, per square second, per root.
-        constexpr double kExponents[] = {1.0, 1.0, 0.5, 2.0};
+        // Refill with a randomly chosen greed: score per second, score alone (the highest first,
+        // wherever), per root second, per square second.
+        constexpr double kExponents[] = {1.0, 0.0, 0.5, 2.0};
         std::vector<int> removed;  // kept out of the first refill, so that it explores
         for (int v : before)
             if (std::find(stops.begin(), stops.end(), v) == stops.end()) removed.push_back(v);

@@ -93,7 +93,10 @@ private:
     void dijkstra(int source, bool backwards, Row& row) const;
     /// A leg's time (inf when there is no path) and its path, by LegTimes' rule; legs it leaves
     /// to the caller are searched here and kept.
-    double leg(int a, int b) const;
+    double leg(int a, int b) const {
+        const double t = legs_->time(a, b);
+        return t != LegTimes::kUnknown ? t : searched_leg(a, b).time;
+    }
     bool leg_path(int a, int b, std::vector<int>& nodes, std::vector<int>& edges) const;
     struct SearchedLeg {
         double time;

@@ -94,3 +94,28 @@ TEST(Threads, EightThreadsSharingGraphFieldAndObstaclesGetTheAnswersOfOne) {
     }
     EXPECT_GT(alone[0].visited.size(), 3u);
 }
+
+TEST(Threads, ARoutePlannedByFourWorkersIsTheRouteOfOne) {
+    // The route planner's own workers (threads = 4) run its chains on one shared leg table; the
+    // route is the one of a single worker, and ThreadSanitizer sees no race between them.
+    RandomGraphOptions go;
+    go.n_nodes = 130;
+    go.k_nearest = 12;
+    go.seed = 3;
+    const OperatingGraph g = OperatingGraph::random(go);
+    RouteRequest r;
+    r.start = 0;
+    r.target = 0;
+    r.budget = 40000.0;
+    r.edge_times = expected_edge_times(g, Vehicle::paper(), CostModel::Paper);
+    RoutePlannerOptions one;
+    one.kicks = 200;
+    one.restarts = 7;
+    RoutePlannerOptions four = one;
+    four.threads = 4;
+    const Route a = plan_route(g, r, one), b = plan_route(g, r, four);
+    ASSERT_EQ(a.status, RouteStatus::Feasible);
+    EXPECT_EQ(check_route(g, r, b.nodes), "");
+    EXPECT_EQ(a.nodes, b.nodes);
+    EXPECT_GT(a.nodes.size(), 5u);
+}
