@@ -13,7 +13,8 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 
 LegTimes::LegTimes(const std::vector<std::vector<Arc>>& out, const std::vector<int>& reachable, const std::vector<int>& position,
                    std::size_t near)
-    : position_(position), r_(reachable.size()), arcs_(r_), table_(r_), near_(r_) {
+    : position_(position), r_(reachable.size()), arcs_(r_), near_(r_) {
+    std::vector<std::vector<Settled>> tables(r_);
     for (std::size_t i = 0; i < r_; ++i) {
         for (const Arc& a : out[static_cast<std::size_t>(reachable[i])])
             if (position_[static_cast<std::size_t>(a.to)] >= 0) arcs_[i].push_back(a);
@@ -48,7 +49,7 @@ LegTimes::LegTimes(const std::vector<std::vector<Arc>>& out, const std::vector<i
         touched.push_back(source);
         queue = {};
         queue.push({0.0, source});
-        std::vector<Settled>& table = table_[i];
+        std::vector<Settled>& table = tables[i];
         while (!queue.empty() && table.size() < near + 1) {
             const auto [t, u] = queue.top();
             queue.pop();
@@ -77,7 +78,7 @@ LegTimes::LegTimes(const std::vector<std::vector<Arc>>& out, const std::vector<i
                 const auto j = static_cast<std::size_t>(position_[static_cast<std::size_t>(a.to)]);
                 if (row[j] == kUnknown) row[j] = a.time, edge[j] = a.edge;
             }
-            for (const Settled& s : table_[i]) {
+            for (const Settled& s : tables[i]) {
                 const auto j = static_cast<std::size_t>(position_[static_cast<std::size_t>(s.node)]);
                 row[j] = s.time;
                 edge[j] = s.previous == reachable[i] ? s.edge : -1;
@@ -108,12 +109,24 @@ LegTimes::LegTimes(const std::vector<std::vector<Arc>>& out, const std::vector<i
             std::replace(row, row + r_, kUnknown, kInf);  // no path
         }
     }
+    // One array for all tables, the nodes apart: the lookups are a binary search over a few
+    // contiguous ints.
+    first_.push_back(0);
+    for (const auto& table : tables) {
+        for (const Settled& e : table) {
+            settled_nodes_.push_back(e.node);
+            settled_.push_back(e);
+        }
+        first_.push_back(settled_.size());
+    }
 }
 
 const LegTimes::Settled* LegTimes::settled(int a, int b) const {
-    const auto& table = table_[static_cast<std::size_t>(position_[static_cast<std::size_t>(a)])];
-    const auto it = std::lower_bound(table.begin(), table.end(), b, [](const Settled& s, int node) { return s.node < node; });
-    return it != table.end() && it->node == b ? &*it : nullptr;
+    const auto pa = static_cast<std::size_t>(position_[static_cast<std::size_t>(a)]);
+    const int* lo = settled_nodes_.data() + first_[pa];
+    const int* hi = settled_nodes_.data() + first_[pa + 1];
+    const int* it = std::lower_bound(lo, hi, b);
+    return it != hi && *it == b ? &settled_[static_cast<std::size_t>(it - settled_nodes_.data())] : nullptr;
 }
 
 const Arc* LegTimes::direct(int a, int b) const {

@@ -66,7 +66,11 @@ private:
     std::vector<int> position_;
     std::size_t r_;
     std::vector<std::vector<Arc>> arcs_;       ///< per reachable position: arcs to reachable nodes, by head
-    std::vector<std::vector<Settled>> table_;  ///< per reachable position: the near nodes' paths, by node
+    /// The near nodes' paths of every reachable node, by node: those of position i are
+    /// settled_[first_[i] .. first_[i + 1]), their nodes in settled_nodes_ alike.
+    std::vector<Settled> settled_;
+    std::vector<int> settled_nodes_;
+    std::vector<std::size_t> first_;
     std::vector<std::vector<int>> near_;
     std::vector<double> dense_;                ///< r x r by position, or empty
     std::vector<int> single_;                  ///< with dense_: the edge of a one-edge leg, else -1

@@ -46,7 +46,9 @@ public:
     Eigen::VectorXd upper_bounds() const override { return Eigen::VectorXd::Ones(dimension()); }
     Evaluation evaluate(const Eigen::VectorXd& x) const override {
         detail::Walk w = context_.decode(x);
-        if (rounds_ != 0) context_.improve(w, rounds_);
+        // A decoded walk that collects every reachable node has nothing to gain but time: the
+        // iterated local search that follows still shortens the best one.
+        if (rounds_ != 0 && !context_.collects_all(w)) context_.improve(w, rounds_);
         if (!has_best_ || context_.better(w, best_)) {
             best_ = w;
             has_best_ = true;
@@ -291,8 +293,12 @@ Route RoutePlanner::plan(const OperatingGraph& graph, const RouteRequest& reques
         std::vector<detail::Walk> results(static_cast<std::size_t>(chains));
         std::vector<char> done(static_cast<std::size_t>(chains), 0);
         std::atomic<int> next_chain{0};
+        // The first chain whose route collects every reachable node ends the search: no later
+        // chain starts, and none that ran beside it counts (so that threads do not change the
+        // result).
+        std::atomic<int> complete{context.collects_all(best) ? -1 : chains};
         auto work = [&](detail::RouteContext& local) {
-            for (int c = next_chain++; c < chains && !local.expired() && !local.collects_all(best); c = next_chain++) {
+            for (int c = next_chain++; c < complete && !local.expired(); c = next_chain++) {
                 const auto sc = static_cast<std::size_t>(c);
                 // Chains start from the FOA's best, then from the empty route filled with a greed
                 // of their own (insertion by score / detour^greed: 0 takes the highest scores
@@ -301,6 +307,10 @@ Route RoutePlanner::plan(const OperatingGraph& graph, const RouteRequest& reques
                 const double greed = c == 0 ? 1.0 : kGreed[(c - 1) % 5];
                 detail::Walk w = c == 0 ? best : local.fastest_walk();
                 local.perturb_and_improve(w, o.kicks / chains, seeds[sc], record, greed);
+                if (local.collects_all(w)) {
+                    int seen = complete.load();
+                    while (c < seen && !complete.compare_exchange_weak(seen, c)) {}
+                }
                 results[sc] = std::move(w);
                 done[sc] = 1;
             }
@@ -311,7 +321,7 @@ Route RoutePlanner::plan(const OperatingGraph& graph, const RouteRequest& reques
         for (auto& copy : copies) pool.emplace_back(work, std::ref(copy));
         work(context);
         for (auto& t : pool) t.join();
-        for (std::size_t c = 0; c < results.size(); ++c)
+        for (std::size_t c = 0; c < results.size() && static_cast<int>(c) <= complete; ++c)
             if (done[c] && context.better(results[c], best)) best = results[c];
     }
 

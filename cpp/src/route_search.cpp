@@ -21,8 +21,10 @@ constexpr double kSlack = 1e-12;
 /// move).
 constexpr std::size_t kFullScan = 120;
 constexpr std::size_t kNear = 16;
+/// Routes of this many stops insert a batch of nodes (one per gap) at a time.
+constexpr std::size_t kBatchStops = 256;
 /// Insertion tries every node at every gap up to this many (node, gap) pairs.
-constexpr std::size_t kEveryGap = 1 << 15;
+constexpr std::size_t kEveryGap = 1 << 13;
 /// Legs searched for on their own (neither near nor an edge) kept per context, at most.
 constexpr std::size_t kSearchedLegs = 1 << 16;
 /// The iterated local search stops after this many kicks without a better route.
@@ -88,6 +90,7 @@ RouteContext::RouteContext(const OperatingGraph& graph, const RouteRequest& requ
     best_detour_.assign(static_cast<std::size_t>(n_), kInf);
     best_position_.assign(static_cast<std::size_t>(n_), 0);
     stop_index_.assign(static_cast<std::size_t>(n_), -1);
+    active_marks_.assign(static_cast<std::size_t>(n_), 0);
 }
 
 void RouteContext::dijkstra(int source, bool backwards, Row& row) const {
@@ -435,7 +438,8 @@ void RouteContext::lengthen(Walk& walk, int expansions) const {
     }
 }
 
-void RouteContext::improve(Walk& walk, int rounds, double detour_exponent, const std::vector<int>& tabu) const {
+void RouteContext::improve(Walk& walk, int rounds, double detour_exponent, const std::vector<int>& tabu,
+                           const std::vector<int>* focus) const {
     std::vector<int> stops = stops_of(walk);
     Walk cur;
     const double limit = budget_ * (1 + kSlack);
@@ -449,9 +453,28 @@ void RouteContext::improve(Walk& walk, int rounds, double detour_exponent, const
         for (int v : stops) stop_index_[static_cast<std::size_t>(v)] = -1;
     };
     index_stops();
+    // "Don't look" marks: a move is tried only next to an active node.
+    const bool everywhere = focus == nullptr;
+    const int act = next_mark(active_marks_, active_mark_);
+    if (!everywhere)
+        for (int v : *focus) active_marks_[static_cast<std::size_t>(v)] = act;
+    auto active = [&](std::initializer_list<int> nodes) {
+        if (everywhere) return true;
+        for (int v : nodes)
+            if (active_marks_[static_cast<std::size_t>(v)] == act) return true;
+        return false;
+    };
     auto try_stops = [&](const std::vector<int>& candidate) {
         if (expand(candidate, trial) && trial.time <= limit && better(trial, cur)) {
             std::swap(cur, trial);
+            if (!everywhere)  // the ends of every new step become active
+                for (std::size_t p = 0; p + 1 < candidate.size(); ++p) {
+                    const int a = candidate[p], b = candidate[p + 1];
+                    const int q = stop_index_[static_cast<std::size_t>(a)];
+                    const bool kept = q >= 0 && ((static_cast<std::size_t>(q) + 1 < stops.size() && stops[static_cast<std::size_t>(q) + 1] == b) ||
+                                                 (q > 0 && stops[static_cast<std::size_t>(q) - 1] == b));
+                    if (!kept) active_marks_[static_cast<std::size_t>(a)] = active_marks_[static_cast<std::size_t>(b)] = act;
+                }
             forget_stops();
             stops = candidate;
             index_stops();
@@ -487,7 +510,7 @@ void RouteContext::improve(Walk& walk, int rounds, double detour_exponent, const
         // Every node at every gap while that is cheap (small graphs, short routes): near lists
         // alone never offer a node far from the route (another cluster).
         const bool every = full_scan_ || (legs_->dense() && stops.size() * reachable_.size() <= kEveryGap);
-        const int seen = next_mark(scratch_marks_, scratch_mark_);
+        int seen = next_mark(scratch_marks_, scratch_mark_);
         touched.clear();
         auto offer = [&](int v, std::size_t p) {
             const double d = detour(stops[p], v, stops[p + 1]);
@@ -536,6 +559,40 @@ void RouteContext::improve(Walk& walk, int rounds, double detour_exponent, const
             }
         };
         for (std::size_t p = 0; p + 1 < stops.size(); ++p) scan(p);
+        // Long routes: the best node of each gap at once, best first while they fit (a gap's
+        // detour does not depend on the others), checked as one walk; the gaps then afresh. One
+        // at a time, each insertion re-checked the whole walk: quadratic on long survey lines.
+        auto insert_batch = [&] {
+            std::vector<std::pair<double, int>> order;
+            for (int v : touched) {
+                const auto sv = static_cast<std::size_t>(v);
+                if (!wanted(v) || !(cur.time + best_detour_[sv] <= limit)) continue;
+                order.push_back({by_score ? score_[sv] / std::pow(std::max(best_detour_[sv], tiny), detour_exponent)
+                                          : best_detour_[sv], -v});
+            }
+            std::sort(order.begin(), order.end(), std::greater<>());
+            std::vector<char> gap_used(stops.size(), 0);
+            std::vector<std::pair<std::size_t, int>> batch;  // (gap, node)
+            double time = cur.time;
+            for (const auto& [rank, minus_v] : order) {
+                const auto sv = static_cast<std::size_t>(-minus_v);
+                const std::size_t gap = best_position_[sv];
+                if (gap_used[gap] || !(time + best_detour_[sv] <= limit)) continue;
+                gap_used[gap] = 1;
+                time += best_detour_[sv];
+                batch.push_back({gap, -minus_v});
+            }
+            if (batch.size() < 2) return false;
+            std::sort(batch.begin(), batch.end(), std::greater<>());  // from the back: positions hold
+            std::vector<int> candidate = stops;
+            for (const auto& [gap, v] : batch) candidate.insert(candidate.begin() + static_cast<std::ptrdiff_t>(gap) + 1, v);
+            if (!try_stops(candidate)) return false;
+            mark_walk();
+            seen = next_mark(scratch_marks_, scratch_mark_);
+            touched.clear();
+            for (std::size_t p = 0; p + 1 < stops.size(); ++p) scan(p);
+            return true;
+        };
         for (;;) {
             if (expired()) return any;
             int pick = -1;
@@ -551,6 +608,10 @@ void RouteContext::improve(Walk& walk, int rounds, double detour_exponent, const
                 }
             }
             if (pick < 0) return any;
+            if (stops.size() >= kBatchStops && insert_batch()) {
+                any = true;
+                continue;
+            }
             const std::size_t at = best_position_[static_cast<std::size_t>(pick)];
             std::vector<int> candidate = stops;
             candidate.insert(candidate.begin() + static_cast<std::ptrdiff_t>(at) + 1, pick);
@@ -615,6 +676,7 @@ void RouteContext::improve(Walk& walk, int rounds, double detour_exponent, const
         prices();
         for (std::size_t i = 1; i + 2 < k; ++i) {
             if (expired()) break;
+            if (!active({stops[i - 1], stops[i]})) continue;
             if (full_scan_) {
                 for (std::size_t j = i + 1; j + 1 < k; ++j) any = attempt(i, j) || any;
                 continue;
@@ -641,6 +703,7 @@ void RouteContext::improve(Walk& walk, int rounds, double detour_exponent, const
         for (std::size_t p = 1; p + 1 < stops.size(); ++p) {
             if (expired()) break;
             const int a = stops[p - 1], u = stops[p], b = stops[p + 1];
+            if (!active({a, u, b})) continue;
             const double here = leg(a, u) + leg(u, b);
             int best = -1;
             double best_key = 0.0;
@@ -671,11 +734,14 @@ void RouteContext::improve(Walk& walk, int rounds, double detour_exponent, const
     // the near nodes of the run's ends.
     auto relocate = [&] {
         bool any = false;
-        for (std::size_t length = 1; length <= 3; ++length)
+        // Runs of two and three only where legs are one read (their sums cost the most).
+        const std::size_t longest = legs_->dense() ? 3 : 1;
+        for (std::size_t length = 1; length <= longest; ++length)
             for (std::size_t p = 1; p + length < stops.size(); ++p) {
                 if (expired()) return any;
                 const std::size_t last = p + length - 1;  // the run is stops[p..last]
                 const int first_stop = stops[p], last_stop = stops[last];
+                if (!active({stops[p - 1], first_stop, last_stop, stops[last + 1]})) continue;
                 double inside = 0.0, inside_back = 0.0;
                 for (std::size_t q = p; q < last; ++q) {
                     inside += leg(stops[q], stops[q + 1]);
@@ -794,9 +860,22 @@ void RouteContext::perturb_and_improve(Walk& walk, int kicks, std::uint64_t seed
         // wherever), per root second, per square second.
         constexpr double kExponents[] = {1.0, 0.0, 0.5, 2.0};
         std::vector<int> removed;  // kept out of the first refill, so that it explores
+        const int kept = next_mark(taken_marks_, taken_mark_);
+        for (int v : stops) taken_marks_[static_cast<std::size_t>(v)] = kept;
         for (int v : before)
-            if (std::find(stops.begin(), stops.end(), v) == stops.end()) removed.push_back(v);
-        improve(trial, -1, kExponents[rng.index(4)], removed);
+            if (taken_marks_[static_cast<std::size_t>(v)] != kept) removed.push_back(v);
+        // The kick's places: the ends of the steps it made (the neighbours of what it removed).
+        std::vector<int> focus;
+        for (std::size_t p = 0; p < before.size(); ++p) stop_index_[static_cast<std::size_t>(before[p])] = static_cast<int>(p);
+        for (std::size_t p = 0; p + 1 < stops.size(); ++p) {
+            const auto q = static_cast<std::size_t>(stop_index_[static_cast<std::size_t>(stops[p])]);
+            if (q + 1 >= before.size() || before[q + 1] != stops[p + 1]) {
+                focus.push_back(stops[p]);
+                focus.push_back(stops[p + 1]);
+            }
+        }
+        for (int v : before) stop_index_[static_cast<std::size_t>(v)] = -1;
+        improve(trial, -1, kExponents[rng.index(4)], removed, &focus);
         // Walk on from a result that is better than the current one, or now and then from any
         // result (so the search leaves a local optimum); fall back to the best after a streak.
         if (better(trial, current) || rng.uniform01() < 0.1) current = trial;

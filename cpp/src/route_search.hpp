@@ -50,7 +50,11 @@ public:
     /// stops (the walk's distinct nodes, joined by fastest paths), keeping it valid and within the
     /// budget; `rounds` passes, or until nothing improves when rounds < 0. Insertion ranks nodes
     /// by score / detour^detour_exponent; the tabu nodes are left out of its first pass.
-    void improve(Walk& walk, int rounds, double detour_exponent = 1.0, const std::vector<int>& tabu = {}) const;
+    /// focus, when given: only the moves next to these nodes are tried at first (the places a
+    /// kick changed), then next to every node a kept move touched ("don't look" marks): a kick
+    /// costs what it changed, not the whole route. Insertion always tries the whole route.
+    void improve(Walk& walk, int rounds, double detour_exponent = 1.0, const std::vector<int>& tabu = {},
+                 const std::vector<int>* focus = nullptr) const;
 
     /// Iterated local search from a walk: `kicks` times, remove some random stops from the best
     /// walk so far, search fully, keep the result when better. Deterministic per seed.
@@ -139,6 +143,8 @@ private:
     mutable std::vector<double> best_detour_;
     mutable std::vector<std::size_t> best_position_;
     mutable std::vector<int> stop_index_;  ///< a stop's position in the stops being improved
+    mutable std::vector<int> active_marks_;
+    mutable int active_mark_ = 0;
     mutable bool expired_ = false;
 };
 

@@ -84,11 +84,11 @@ struct RoutePlannerOptions {
     /// chains; a chain stops early after max(120, stops) kicks without a better route.
     int memetic_iterations = 6;
     int local_search_rounds = 2;
-    int kicks = 2000;
+    int kicks = 5000;
     /// Further iterated-local-search chains, sharing the kicks ("foa+ls"): each starts from the
     /// empty route filled by insertion with a greed of its own (score / detour^g, g = 0, 0.5,
     /// 0.25, 1, 2 in turn).
-    int restarts = 4;
+    int restarts = 9;
     /// Workers that run the chains ("foa+ls"), each on a core of its own. The result for a seed
     /// does not depend on it unless the time limit cuts the search short.
     int threads = 1;
