@@ -390,6 +390,11 @@ Eigen::MatrixX2d uniform_points(int n, double side, std::uint64_t seed) {
     for (int i = 0; i < n; ++i) xy.row(i) << side * (rng() >> 11) * 0x1.0p-53, side * (rng() >> 11) * 0x1.0p-53;
     return xy;
 }
+
+/// n uniform points in 1 km x 1 km as a complete graph with OPLib's second-generation scores.
+OperatingGraph gen2_instance(int n, std::uint64_t seed) {
+    return complete_graph(uniform_points(n, 1000.0, seed), oplib_gen2_scores(n));
+}
 }  // namespace
 
 TEST(RoutePlanner, ARemoteClusterOfHighScoresIsFound) {
@@ -451,10 +456,7 @@ TEST(RoutePlanner, SparseGraphsBeyondTheDenseTableGiveValidRoutes) {
 }
 
 TEST(RoutePlanner, ThreadsDoNotChangeTheResult) {
-    const int n = 250;
-    const Eigen::MatrixX2d xy = uniform_points(n, 1000.0, 11);
-    const Eigen::VectorXd scores = oplib_gen2_scores(n);
-    const OperatingGraph g = complete_graph(xy, scores);
+    const OperatingGraph g = gen2_instance(250, 11);
     const RouteRequest r = request_for(g, 0, 0, 3000.0);
     RoutePlannerOptions one = seeded(4), two = seeded(4);
     two.threads = 2;
@@ -469,10 +471,7 @@ TEST(RoutePlanner, TheTimeLimitBoundsTheWholeCallAndKeepsTheBest) {
     // 1 200 nodes, an effort no machine finishes in seconds (10^8 kicks, 1 000 chains) and a limit
     // of 1.5 s: the call returns near the limit with a valid route no worse than any it reported.
     // The bound is loose (set-up under sanitizers is slow): the call must not run on for minutes.
-    const int n = 1200;
-    const Eigen::MatrixX2d xy = uniform_points(n, 1000.0, 13);
-    const Eigen::VectorXd scores = oplib_gen2_scores(n);
-    const OperatingGraph g = complete_graph(xy, scores);
+    const OperatingGraph g = gen2_instance(1200, 13);
     const RouteRequest r = request_for(g, 0, 0, 6000.0);
     RoutePlannerOptions o = seeded(0);
     o.kicks = 100000000;
