@@ -68,7 +68,7 @@ LegTimes::LegTimes(const std::vector<std::vector<Arc>>& out, const std::vector<i
         }
         std::sort(table.begin(), table.end(), [](const Settled& x, const Settled& y) { return x.node < y.node; });
     }
-    if (r_ <= kDense) {
+    if (dense_fits(tables)) {
         dense_.assign(r_ * r_, kUnknown);
         single_.assign(r_ * r_, -1);
         for (std::size_t i = 0; i < r_; ++i) {
@@ -119,6 +119,27 @@ LegTimes::LegTimes(const std::vector<std::vector<Arc>>& out, const std::vector<i
         }
         first_.push_back(settled_.size());
     }
+}
+
+bool LegTimes::dense_fits(const std::vector<std::vector<Settled>>& tables) const {
+    if (r_ > kDense) return false;
+    if (r_ <= kDenseAlways) return true;
+    // The rows that neither the edges nor the near nodes fill need a full search each (sparse
+    // graphs: all of them, complete graphs: none): their work bounds the table.
+    std::vector<std::size_t> mark(r_, r_);
+    std::size_t arcs = 0, searched = 0;
+    for (std::size_t i = 0; i < r_; ++i) {
+        std::size_t covered = 0;
+        auto cover = [&](int v) {
+            const auto j = static_cast<std::size_t>(position_[static_cast<std::size_t>(v)]);
+            if (j != i && mark[j] != i) mark[j] = i, ++covered;
+        };
+        for (const Arc& a : arcs_[i]) cover(a.to);
+        for (const Settled& s : tables[i]) cover(s.node);
+        arcs += arcs_[i].size();
+        searched += covered + 1 < r_;
+    }
+    return static_cast<double>(searched) * static_cast<double>(arcs) <= kDenseSearchWork;
 }
 
 const LegTimes::Settled* LegTimes::settled(int a, int b) const {

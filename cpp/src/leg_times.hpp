@@ -8,7 +8,8 @@
 // (the caller's, see RouteContext). The rule does not depend on what was asked before, so every
 // leg has one time and one path. Up to kDense reachable nodes all legs' times are kept in a
 // dense table (the local search looks legs up millions of times; the third rule's by a full
-// search per row). Immutable after construction: planning threads share one.
+// search per row, while those searches are cheap: see kDenseAlways). Immutable after
+// construction: planning threads share one.
 #include <cstddef>
 #include <limits>
 #include <vector>
@@ -24,8 +25,12 @@ struct Arc {
 
 class LegTimes {
 public:
-    /// Up to this many reachable nodes the table is dense (kDense² doubles: 72 MB).
+    /// Up to this many reachable nodes the table is dense (kDense² doubles: 72 MB), from
+    /// kDenseAlways on only while the full searches that fill it (rows x arcs) stay within
+    /// kDenseSearchWork: a survey line of 2 000 waypoints took longer to tabulate than to plan.
     static constexpr std::size_t kDense = 3000;
+    static constexpr std::size_t kDenseAlways = 1000;
+    static constexpr double kDenseSearchWork = 2e7;
     /// What time() answers for a leg that needs a search of its own.
     static constexpr double kUnknown = -1.0;
 
@@ -49,7 +54,7 @@ public:
     bool path(int a, int b, std::vector<int>& nodes, std::vector<int>& edges) const;
     /// The reachable nodes nearest to v by time (v excluded), nearest first.
     const std::vector<int>& near(int v) const { return near_[static_cast<std::size_t>(position_[static_cast<std::size_t>(v)])]; }
-    /// Whether every leg is one read (up to kDense reachable nodes).
+    /// Whether every leg is one read (see kDense).
     bool dense() const { return !dense_.empty(); }
 
 private:
@@ -59,6 +64,7 @@ private:
         int edge;
         double time;
     };
+    bool dense_fits(const std::vector<std::vector<Settled>>& tables) const;
     double sparse_time(int a, int b) const;
     const Settled* settled(int a, int b) const;
     const Arc* direct(int a, int b) const;

@@ -23,6 +23,8 @@ constexpr std::size_t kFullScan = 120;
 constexpr std::size_t kNear = 16;
 /// Routes of this many stops insert a batch of nodes (one per gap) at a time.
 constexpr std::size_t kBatchStops = 256;
+/// Routes of this many stops take a pass's 2-opt reversals at once.
+constexpr std::size_t kBatchReversals = 4096;
 /// Insertion tries every node at every gap up to this many (node, gap) pairs.
 constexpr std::size_t kEveryGap = 1 << 13;
 /// Legs searched for on their own (neither near nor an edge) kept per context, at most.
@@ -91,6 +93,9 @@ RouteContext::RouteContext(const OperatingGraph& graph, const RouteRequest& requ
     best_position_.assign(static_cast<std::size_t>(n_), 0);
     stop_index_.assign(static_cast<std::size_t>(n_), -1);
     active_marks_.assign(static_cast<std::size_t>(n_), 0);
+    close_time_.assign(static_cast<std::size_t>(n_), kInf);
+    close_previous_.assign(static_cast<std::size_t>(n_), -1);
+    close_via_.assign(static_cast<std::size_t>(n_), -1);
 }
 
 void RouteContext::dijkstra(int source, bool backwards, Row& row) const {
@@ -205,42 +210,54 @@ double RouteContext::cost(const Walk& w) const {
 }
 
 bool RouteContext::close(Walk& walk, std::vector<int>& edges, std::vector<char>& used) const {
-    // Fastest path on unused edges from the walk's end to the target.
+    // Fastest path on unused edges from the walk's end to the target: A* guided by the fastest
+    // time to the target on all edges (never more than on the unused ones), which stops as soon
+    // as the target cannot be reached within the budget. A decode backs up a step at a time
+    // until its walk closes, and a full search per step made long survey lines quadratic.
     const int from = walk.nodes.back();
     if (from == target_) return true;
-    std::vector<double> time(static_cast<std::size_t>(n_), kInf);
-    std::vector<int> previous(static_cast<std::size_t>(n_), -1), via(static_cast<std::size_t>(n_), -1);
-    using Item = std::pair<double, int>;
+    const double limit = budget_ * (1 + kSlack);
+    for (int v : close_touched_) close_time_[static_cast<std::size_t>(v)] = kInf;
+    close_touched_.clear();
+    using Item = std::pair<double, int>;  // (time so far + fastest time left, node)
     std::priority_queue<Item, std::vector<Item>, std::greater<>> queue;
-    time[static_cast<std::size_t>(from)] = 0.0;
-    queue.push({0.0, from});
+    close_time_[static_cast<std::size_t>(from)] = 0.0;
+    close_touched_.push_back(from);
+    queue.push({to_target_[static_cast<std::size_t>(from)], from});
+    bool reached = false;
     while (!queue.empty()) {
-        const auto [t, u] = queue.top();
+        const auto [f, u] = queue.top();
         queue.pop();
-        if (t > time[static_cast<std::size_t>(u)]) continue;
-        if (u == target_) break;
+        const double t = close_time_[static_cast<std::size_t>(u)];
+        if (f > t + to_target_[static_cast<std::size_t>(u)]) continue;  // a stale entry
+        if (!(walk.time + f <= limit)) break;  // nothing left fits
+        if (u == target_) {
+            reached = true;
+            break;
+        }
         for (const Arc& a : (*out_)[static_cast<std::size_t>(u)]) {
             if (used[static_cast<std::size_t>(a.edge)]) continue;
+            const auto sv = static_cast<std::size_t>(a.to);
             const double ta = t + a.time;
-            if (ta < time[static_cast<std::size_t>(a.to)]) {
-                time[static_cast<std::size_t>(a.to)] = ta;
-                previous[static_cast<std::size_t>(a.to)] = u;
-                via[static_cast<std::size_t>(a.to)] = a.edge;
-                queue.push({ta, a.to});
-            }
+            if (!(ta < close_time_[sv]) || !std::isfinite(to_target_[sv])) continue;
+            if (close_time_[sv] == kInf) close_touched_.push_back(a.to);
+            close_time_[sv] = ta;
+            close_previous_[sv] = u;
+            close_via_[sv] = a.edge;
+            queue.push({ta + to_target_[sv], a.to});
         }
     }
-    if (walk.time + time[static_cast<std::size_t>(target_)] > budget_ * (1 + kSlack)) return false;
+    if (!reached) return false;
     std::vector<int> tail;
-    for (int v = target_; v != from; v = previous[static_cast<std::size_t>(v)]) tail.push_back(v);
+    for (int v = target_; v != from; v = close_previous_[static_cast<std::size_t>(v)]) tail.push_back(v);
     std::reverse(tail.begin(), tail.end());
     for (int v : tail) {
-        const int e = via[static_cast<std::size_t>(v)];
+        const int e = close_via_[static_cast<std::size_t>(v)];
         used[static_cast<std::size_t>(e)] = 1;
         edges.push_back(e);
         walk.nodes.push_back(v);
     }
-    walk.time += time[static_cast<std::size_t>(target_)];
+    walk.time += close_time_[static_cast<std::size_t>(target_)];
     return true;
 }
 
@@ -662,11 +679,24 @@ void RouteContext::improve(Walk& walk, int rounds, double detour_exponent, const
                 bwd_sum[p + 1] = bwd_sum[p] + bwd[p];
             }
         };
+        // Very long routes (survey lines) take every saving reversal of a pass at once (disjoint
+        // ones: their savings add up), checked as one walk: one at a time, each kept reversal
+        // re-checked the whole walk, quadratic in the route's length. Shorter routes search better
+        // one at a time (taken together, a 1 094-stop OPLib route lost 16 % of its score).
+        const bool batch = k >= kBatchReversals;
+        std::vector<std::pair<std::size_t, std::size_t>> reversals;
+        std::size_t free_from = 0;  // the first i whose legs no reversal taken changes
         // Reverses stops i..j (1 <= i < j <= k - 2) when that saves time.
         auto attempt = [&](std::size_t i, std::size_t j) {
+            if (i < free_from) return false;
             const double before = fwd[i - 1] + fwd[j] + (fwd_sum[j] - fwd_sum[i]);
             const double after = leg(stops[i - 1], stops[j]) + leg(stops[i], stops[j + 1]) + (bwd_sum[j] - bwd_sum[i]);
             if (!(after < before - tiny)) return false;
+            if (batch) {
+                reversals.push_back({i, j});
+                free_from = j + 2;
+                return false;
+            }
             std::vector<int> candidate = stops;
             std::reverse(candidate.begin() + static_cast<std::ptrdiff_t>(i), candidate.begin() + static_cast<std::ptrdiff_t>(j) + 1);
             if (!try_stops(candidate)) return false;
@@ -691,6 +721,18 @@ void RouteContext::improve(Walk& walk, int rounds, double detour_exponent, const
                 const int j1 = stop_index_[static_cast<std::size_t>(c)];  // stops[j + 1]
                 if (j1 > static_cast<int>(i) + 1 && j1 < static_cast<int>(k)) any = attempt(i, static_cast<std::size_t>(j1 - 1)) || any;
             }
+        }
+        if (reversals.empty()) return any;
+        auto reverse = [](std::vector<int>& v, std::pair<std::size_t, std::size_t> r) {
+            std::reverse(v.begin() + static_cast<std::ptrdiff_t>(r.first), v.begin() + static_cast<std::ptrdiff_t>(r.second) + 1);
+        };
+        std::vector<int> candidate = stops;
+        for (const auto& r : reversals) reverse(candidate, r);
+        if (try_stops(candidate)) return true;
+        for (const auto& r : reversals) {  // together they use an edge twice: one at a time
+            candidate = stops;
+            reverse(candidate, r);
+            any = try_stops(candidate) || any;
         }
         return any;
     };

@@ -145,6 +145,8 @@ private:
     mutable std::vector<int> stop_index_;  ///< a stop's position in the stops being improved
     mutable std::vector<int> active_marks_;
     mutable int active_mark_ = 0;
+    mutable std::vector<double> close_time_;  ///< close()'s search, reset through close_touched_
+    mutable std::vector<int> close_previous_, close_via_, close_touched_;
     mutable bool expired_ = false;
 };
 

@@ -441,18 +441,21 @@ TEST(RoutePlanner, EveryScoreStructureGivesValidRoutesOnLargeGraphs) {
 }
 
 TEST(RoutePlanner, SparseGraphsBeyondTheDenseTableGiveValidRoutes) {
-    // 3 500 nodes joined to their 4 nearest: more reachable nodes than the dense leg table holds,
-    // so legs come from the near tables, the edges and searches of their own.
-    RandomGraphOptions go;
-    go.n_nodes = 3500;
-    go.extent_x = go.extent_y = 90000.0;
-    go.seed = 5;
-    const OperatingGraph g = OperatingGraph::random(go);
-    RouteRequest r = request_for(g, 0, 1, 1.0);
-    r.budget = 3.0 * (g.shortest_times(0, g.edge_time_table(r.edge_times))[1] + 20000.0);
-    const Route route = plan_route(g, r, seeded(2));
-    expect_valid(g, r, route);
-    EXPECT_GT(route.nodes.size(), 20u);
+    // Nodes joined to their 4 nearest: 3 500 are more than the dense leg table holds, and 2 500
+    // would need a full search per row to fill it; either way legs come from the near tables,
+    // the edges and searches of their own.
+    for (int n : {2500, 3500}) {
+        RandomGraphOptions go;
+        go.n_nodes = n;
+        go.extent_x = go.extent_y = 90000.0 * std::sqrt(n / 3500.0);
+        go.seed = 5;
+        const OperatingGraph g = OperatingGraph::random(go);
+        RouteRequest r = request_for(g, 0, 1, 1.0);
+        r.budget = 3.0 * (g.shortest_times(0, g.edge_time_table(r.edge_times))[1] + 20000.0);
+        const Route route = plan_route(g, r, seeded(2));
+        expect_valid(g, r, route);
+        EXPECT_GT(route.nodes.size(), 20u) << n << " nodes";
+    }
 }
 
 TEST(RoutePlanner, ThreadsDoNotChangeTheResult) {
