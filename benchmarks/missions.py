@@ -1,6 +1,10 @@
-"""Mission benchmarks: the paper's 25 missions, forecast error over 200 missions, batch speed-up.
+"""Mission benchmarks: the paper's 25 missions, re-routing policies under forecast error, batch speed-up.
 
-Usage: python benchmarks/missions.py [--forecast-missions 200] [--out benchmarks/results/missions.md]
+Usage: python benchmarks/missions.py [--forecast-missions 1000] [--forecast-errors 0.2,0.3] [--workers 2]
+                                     [--out benchmarks/results/missions.md]
+
+The forecast study flies every policy (paper, reserve, robust over a sweep of robust_sigmas) over
+the same missions and writes a trade-off figure, benchmarks/results/missions_tradeoff.png.
 """
 
 from __future__ import annotations
@@ -9,6 +13,7 @@ import argparse
 import platform
 import tempfile
 import time
+from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
 
 import numpy as np
@@ -26,22 +31,64 @@ def paper_missions(n: int, **options):
     return rows
 
 
-def forecast_study(n: int, error: float):
-    """Each policy with its defaults (reserve: 300 s, a 3 % forecast margin, the learnt bias)."""
+#: The policies of the forecast study: (label, run_mission options). The robust policy's main
+#: setting, robust_sigmas, is swept; the row marked default is the library's default setting.
+POLICIES = [("paper", {"policy": "paper"}),
+            ("reserve (300 s, 3 % margin, learnt bias)", {"policy": "reserve"})] + [
+    (f"robust, {z:g} sigmas" + (" (default)" if z == ap.MissionOptions().robust_sigmas else ""),
+     {"policy": "robust", "robust_sigmas": z}) for z in (2.0, 3.0, 4.0, 5.0)]
+
+
+def _forecast_mission(job):
+    seed, error, options = job
+    s = ap.Scenario.paper(seed)
+    s.forecast_error = error
+    r = ap.run_mission(s, seed=seed, **options)
+    return r.status, r.route_time / r.battery_time
+
+
+def forecast_study(n: int, error: float, workers: int):
+    """Every policy over the same n missions (Scenario.paper(k), planner seed k, k < n)."""
     out = {}
-    for policy in ("paper", "reserve"):
-        status, remaining, used = {"completed": 0, "battery_exhausted": 0, "infeasible_start": 0}, [], []
-        for k in range(n):
-            s = ap.Scenario.paper(k)
-            s.forecast_error = error
-            s.policy = policy
-            r = ap.run_mission(s, seed=k)
-            status[r.status] += 1
-            if r.status == "completed":
-                remaining.append(r.remaining_time)
-                used.append(r.route_time / r.battery_time)
-        out[policy] = (status, float(np.mean(remaining)), float(np.mean(used)))
+    with ProcessPoolExecutor(workers) as pool:
+        for label, options in POLICIES:
+            status = {"completed": 0, "battery_exhausted": 0, "infeasible_start": 0}
+            used = []
+            for st, use in pool.map(_forecast_mission, [(k, error, options) for k in range(n)], chunksize=8):
+                status[st] += 1
+                if st == "completed":
+                    used.append(use)
+            out[label] = (status, float(np.mean(used)) if used else float("nan"))
     return out
+
+
+def tradeoff_figure(studies, path: Path) -> None:
+    """Battery use against exhaustion rate: each policy a point, the robust sweep a curve."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(6.4, 4.2))
+    for (error, n), study in studies.items():
+        robust = [(st["battery_exhausted"] / n * 100, 100 * u, label) for label, (st, u) in study.items()
+                  if label.startswith("robust")]
+        line, = ax.plot([r[0] for r in robust], [r[1] for r in robust], "o-", label=f"robust, forecast error {error}")
+        for x, y, label in robust:
+            ax.annotate(label.split(",")[1].split("(")[0].strip(), (x, y), textcoords="offset points", xytext=(4, -10),
+                        fontsize=7, color=line.get_color())
+        for label, marker in (("paper", "s"), ("reserve", "^")):
+            st, u = next(v for k, v in study.items() if k.startswith(label))
+            ax.plot(st["battery_exhausted"] / n * 100, 100 * u, marker, color=line.get_color(), mfc="none",
+                    label=f"{label}, forecast error {error}")
+    ax.set_xlabel("missions that exhaust the battery (%)")
+    ax.set_ylabel("mean battery use of completed missions (%)")
+    ax.set_title("Re-routing policies under a wrong forecast (Scenario.paper)")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(path, dpi=130)
+    plt.close(fig)
 
 
 def batch_speedup(n: int):
@@ -64,14 +111,15 @@ def headline(rows) -> str:
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--forecast-missions", type=int, default=200)
-    parser.add_argument("--forecast-error", type=float, default=0.2)
+    parser.add_argument("--forecast-missions", type=int, default=1000)
+    parser.add_argument("--forecast-errors", default="0.2,0.3", help="comma-separated forecast errors")
+    parser.add_argument("--workers", type=int, default=2, help="processes for the forecast study")
     parser.add_argument("--out", type=Path, default=Path(__file__).parent / "results" / "missions.md")
     args = parser.parse_args()
     rows = paper_missions(25)
     lines = [
         "# Missions", "",
-        f"Produced by `python benchmarks/missions.py` (auvplan {ap.__version__}, Python {platform.python_version()}, "
+        f"Produced by `python benchmarks/missions.py --forecast-missions {args.forecast_missions} --forecast-errors {args.forecast_errors}` (auvplan {ap.__version__}, Python {platform.python_version()}, "
         f"{platform.machine()}). `Scenario.paper(k)`, planner seed k, default settings (paper policy, routes by "
         "`score_fill`: the most nodes, then the battery filled).", "",
         "## The paper's 25 missions", "",
@@ -87,17 +135,27 @@ def main() -> None:
               f"With `route_objective=\"score\"` (ties to the shorter route): {headline(paper_missions(25, route_objective='score'))}.",
               f"With `route_objective=\"time_fit\"` (eq. 8 first): {headline(paper_missions(25, route_objective='time_fit'))}.",
               ""]
-    study = forecast_study(args.forecast_missions, args.forecast_error)
     n = args.forecast_missions
-    lines += [f"## Forecast error {args.forecast_error} over {n} missions (seeds 0-{n - 1})", "",
-              "Truth: the scenario's vortices; forecast: centres moved by 20 % of their radius, radii and circulations "
-              "changed by 20 % (normal, seeded). Remaining time and battery use over the completed missions.", "",
-              "| policy | completed | battery exhausted | not started (no route with the reserve) | mean remaining (s) | "
-              "mean battery use |", "|---|---|---|---|---|---|"]
-    for policy, (st, rem, u) in study.items():
-        name = "reserve (300 s, 3 % margin, learnt bias)" if policy == "reserve" else policy
-        lines.append(f"| {name} | {st['completed']}/{n} | {st['battery_exhausted']}/{n} | {st['infeasible_start']}/{n} | "
-                     f"{rem:.0f} | {100 * u:.1f} % |")
+    studies = {}
+    for error in (float(e) for e in args.forecast_errors.split(",")):
+        t0 = time.perf_counter()
+        study = studies[(error, n)] = forecast_study(n, error, args.workers)
+        lines += [f"## Forecast error {error} over {n} missions (seeds 0-{n - 1})", "",
+                  f"Truth: the scenario's vortices; forecast: centres moved by {error:g} of their radius, radii and "
+                  f"circulations changed by {100 * error:g} % (normal, seeded). Every policy flies the same {n} missions; "
+                  "battery use over the completed missions; not started: no route fits the battery with the policy's "
+                  f"margins. {time.perf_counter() - t0:.0f} s on {args.workers} workers.", "",
+                  "| policy | completed | battery exhausted | not started | mean battery use |", "|---|---|---|---|---|"]
+        for label, (st, u) in study.items():
+            lines.append(f"| {label} | {st['completed']}/{n} | {st['battery_exhausted']}/{n} | "
+                         f"{st['infeasible_start']}/{n} | {100 * u:.1f} % |")
+        lines.append("")
+    figure = args.out.parent / "missions_tradeoff.png"
+    args.out.parent.mkdir(parents=True, exist_ok=True)
+    tradeoff_figure(studies, figure)
+    lines += [f"![battery use against exhaustion rate]({figure.name})", "",
+              "The trade-off: each policy's exhaustion rate and mean battery use; the robust policy over its "
+              "setting robust_sigmas.", ""]
     lines += ["", "## Batch (`auvplan batch`, Scenario.paper(0), missions 0..N-1)", "",
               "| missions | 1 worker (s) | 2 workers (s) | speed-up |", "|---|---|---|---|"]
     for m in (8, 40):

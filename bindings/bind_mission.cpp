@@ -59,6 +59,19 @@ void bind_mission(py::module_& m) {
         .def_readwrite("early_gain", &MissionOptions::early_gain)
         .def_readwrite("forecast_margin", &MissionOptions::forecast_margin)
         .def_readwrite("learn_forecast_error", &MissionOptions::learn_forecast_error)
+        .def_readwrite("bias_prior_sd", &MissionOptions::bias_prior_sd,
+                       "robust policy: prior standard deviation of the forecast's bias, the mission's mean "
+                       "log(flown / expected) leg time (default 0.05)")
+        .def_readwrite("leg_error_sd", &MissionOptions::leg_error_sd,
+                       "robust policy: prior standard deviation of a 600 s leg's log(flown / expected) time about "
+                       "the bias (default 0.05; a leg's variance goes as 1 / its time)")
+        .def_readwrite("robust_sigmas", &MissionOptions::robust_sigmas,
+                       "robust policy: the way home (the next leg, then the fastest path to the target) must fit the "
+                       "remaining time at this many standard deviations of its predicted log time above the mean "
+                       "(default 4)")
+        .def_readwrite("robust_slack", &MissionOptions::robust_slack,
+                       "robust policy: re-plan to buy nodes when the rest of the route at the learnt mean error leaves "
+                       "this many seconds unused (default 60)")
         .def_readwrite("charge_compute_time", &MissionOptions::charge_compute_time)
         .def_readwrite("reroute_tolerance", &MissionOptions::reroute_tolerance,
                        "paper policy: a leg is late when it took more than t_ij plus this many seconds (default 1)");

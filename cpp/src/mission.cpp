@@ -1,6 +1,9 @@
 #include "auvplan/mission.hpp"
 
 #include <cmath>
+#include <functional>
+#include <limits>
+#include <queue>
 #include <set>
 #include <stdexcept>
 
@@ -12,10 +15,18 @@ namespace auvplan {
 ReroutePolicy reroute_policy_from_string(const std::string& name) {
     if (name == "paper") return ReroutePolicy::Paper;
     if (name == "reserve") return ReroutePolicy::Reserve;
-    detail::fail_argument("policy", "'" + name + "'", "unknown re-routing policy; known: 'paper', 'reserve'");
+    if (name == "robust") return ReroutePolicy::Robust;
+    detail::fail_argument("policy", "'" + name + "'", "unknown re-routing policy; known: 'paper', 'reserve', 'robust'");
 }
 
-std::string to_string(ReroutePolicy policy) { return policy == ReroutePolicy::Paper ? "paper" : "reserve"; }
+std::string to_string(ReroutePolicy policy) {
+    switch (policy) {
+        case ReroutePolicy::Paper: return "paper";
+        case ReroutePolicy::Reserve: return "reserve";
+        case ReroutePolicy::Robust: return "robust";
+    }
+    return "unknown";
+}
 
 std::string to_string(MissionStatus status) {
     switch (status) {
@@ -35,6 +46,13 @@ void MissionOptions::validate() const {
     detail::require_non_negative("forecast_margin", forecast_margin);
     detail::require_non_negative("reroute_tolerance", reroute_tolerance);
     detail::require_finite("reroute_tolerance", reroute_tolerance);
+    detail::require_non_negative("bias_prior_sd", bias_prior_sd);
+    detail::require_finite("bias_prior_sd", bias_prior_sd);
+    detail::require_positive("leg_error_sd", leg_error_sd);
+    detail::require_finite("leg_error_sd", leg_error_sd);
+    detail::require_non_negative("robust_sigmas", robust_sigmas);
+    detail::require_finite("robust_sigmas", robust_sigmas);
+    detail::require_non_negative("robust_slack", robust_slack);
 }
 
 MissionSupervisor::MissionSupervisor(const OperatingGraph& graph, const CurrentField& planning_field,
@@ -58,6 +76,12 @@ MissionSupervisor::MissionSupervisor(const OperatingGraph& graph, const CurrentF
     require_data_times(field_, battery_time, "planning_field");
     edge_times_ = expected_edge_times(graph_, vehicle_, options_.edge_cost_model, &field_);
     report_.dropped_edges = dropped_edges(graph_, edge_times_, vehicle_, &field_);
+    neighbours_.assign(static_cast<std::size_t>(graph_.n_nodes()), {});
+    for (int e = 0; e < graph_.n_edges(); ++e) {
+        const int a = graph_.edges()(e, 0), b = graph_.edges()(e, 1);
+        neighbours_[static_cast<std::size_t>(a)].push_back({b, e});
+        neighbours_[static_cast<std::size_t>(b)].push_back({a, e});
+    }
     if (!report_.dropped_edges.empty()) {
         const DroppedEdge& d = report_.dropped_edges.front();
         report_.warnings.push_back(std::to_string(report_.dropped_edges.size()) + " of " +
@@ -95,6 +119,21 @@ Route MissionSupervisor::plan_from(int node, double time_left, bool may_spend_ma
         compute += route.wall_time;
         return route;
     };
+    if (options_.policy == ReroutePolicy::Robust) {
+        // The robust policy may also rule out first legs that leave no way home.
+        auto attempt_without = [&](double budget, double factor, const std::vector<int>& first_legs) {
+            request.removed_edges = removed_;
+            request.removed_edges.insert(request.removed_edges.end(), first_legs.begin(), first_legs.end());
+            Route route = attempt(budget, factor);
+            request.removed_edges = removed_;
+            return route;
+        };
+        Route route = plan_robust(node, time_left, may_spend_margins, attempt_without);
+        report_.route_compute_time += compute;
+        route.wall_time = compute;
+        last_budget_ = request.budget;
+        return route;
+    }
     Route route = attempt(time_left - reserve_kept(), forecast_factor());
     // The margins are there to be spent when nothing fits with them kept: first the reserve,
     // then the learnt forecast factor (the forecast's own times). Never more than time_left.
@@ -114,6 +153,121 @@ Route MissionSupervisor::plan_from(int node, double time_left, bool may_spend_ma
     return route;
 }
 
+Route MissionSupervisor::plan_robust(int node, double time_left, bool may_spend_margins,
+                                     const std::function<Route(double, double, const std::vector<int>&)>& attempt) {
+    // Routes are planned to fill the time left at the learnt mean error; what keeps the vehicle
+    // safe is the way home: the first leg, then the fastest path home from its head, must fit at
+    // the pessimistic quantile. A route whose first leg fails it is planned again with that
+    // first leg ruled out; when no first leg passes, the fastest way home from here is taken.
+    const double mean = robust_factor(0.0, 0.0);
+    robust_factor_ = mean;
+    std::vector<int> ruled_out;  // first legs that leave no way home
+    Route route;
+    for (std::size_t round = 0; round <= neighbours_[static_cast<std::size_t>(node)].size(); ++round) {
+        route = attempt(time_left, mean, ruled_out);
+        if (route.status != RouteStatus::Feasible) break;
+        if (route.nodes.size() < 2 || way_home_fits(node, route.nodes[1], time_left)) return route;
+        ruled_out.push_back(graph_.edge_index(node, route.nodes[1]));
+    }
+    // The fastest way home from here, at the learnt mean error (else at the forecast's times).
+    // At the start it must fit at the quantile: nothing is lost by not setting out.
+    for (const double factor : {mean, 1.0}) {
+        robust_factor_ = factor;
+        Route home = attempt(time_left, factor, {});
+        if (home.status != RouteStatus::Feasible) {
+            route = home;
+            continue;
+        }
+        home = attempt(home.shortest_time, factor, {});
+        if (!may_spend_margins && home.nodes.size() >= 2 && !way_home_fits(node, home.nodes[1], time_left)) {
+            home.status = RouteStatus::Infeasible;
+            home.message = "the fastest path home does not fit the battery at the robust policy's pessimistic "
+                           "quantile (robust_sigmas, bias_prior_sd and leg_error_sd set it)";
+            return home;
+        }
+        if (may_spend_margins)
+            margin_note_ = "no route keeps a way home at the pessimistic quantile: the fastest way home at " +
+                           std::string(factor == 1.0 ? "the forecast's times" : "the learnt mean error");
+        return home;
+    }
+    return route;
+}
+
+bool MissionSupervisor::way_home_fits(int from, int next, double time_left) const {
+    // The leg from -> next, then the fastest path home from next on edges not flown (nor this
+    // leg's), at the quantile for a path of that time.
+    const int leg_edge = graph_.edge_index(from, next);
+    const int n = graph_.n_nodes();
+    std::vector<double> time(static_cast<std::size_t>(n), std::numeric_limits<double>::infinity());
+    std::vector<char> blocked(static_cast<std::size_t>(graph_.n_edges()), 0);
+    for (int e : removed_) blocked[static_cast<std::size_t>(e)] = 1;
+    if (leg_edge >= 0) blocked[static_cast<std::size_t>(leg_edge)] = 1;
+    using Item = std::pair<double, int>;
+    std::priority_queue<Item, std::vector<Item>, std::greater<>> queue;
+    time[static_cast<std::size_t>(next)] = 0.0;
+    queue.push({0.0, next});
+    while (!queue.empty()) {
+        const auto [t, u] = queue.top();
+        queue.pop();
+        if (t > time[static_cast<std::size_t>(u)]) continue;
+        if (u == target_) break;
+        for (const auto& [v, e] : neighbours_[static_cast<std::size_t>(u)]) {
+            if (blocked[static_cast<std::size_t>(e)]) continue;
+            const double step = raw_leg_time(u, v);
+            if (!std::isfinite(step) || !(t + step < time[static_cast<std::size_t>(v)])) continue;
+            time[static_cast<std::size_t>(v)] = t + step;
+            queue.push({t + step, v});
+        }
+    }
+    if (!std::isfinite(time[static_cast<std::size_t>(target_)])) return false;
+    const double total = raw_leg_time(from, next) + time[static_cast<std::size_t>(target_)];
+    return total * robust_factor(total, options_.robust_sigmas) <= time_left * (1 + 1e-9);
+}
+
+MissionSupervisor::ErrorModel MissionSupervisor::error_model() const {
+    // log(flown / t_ij) = bias + noise, the noise's variance kappa / t_ij: a forecast's error
+    // builds up along the path, so a short leg's ratio says little (a 53 s leg once flew in 18 s)
+    // and a path's noise is kappa / its total time. kappa from the legs slower than the mean
+    // (the running out is on that side; twice their semi-variance), with three legs' worth of the
+    // prior leg_error_sd at kReferenceLeg; the bias normal, prior mean 0, updated by the legs.
+    constexpr double kPriorLegs = 3.0, kReferenceLeg = 600.0;
+    const double kappa0 = options_.leg_error_sd * options_.leg_error_sd * kReferenceLeg;
+    double total = 0.0, weighted = 0.0;
+    for (const auto& [t, l] : flown_log_ratios_) {
+        total += t;
+        weighted += t * l;
+    }
+    double kappa = kappa0;
+    const auto k = static_cast<double>(flown_log_ratios_.size());
+    if (flown_log_ratios_.size() >= 2) {
+        const double centre = weighted / total;
+        double upper = 0.0;
+        for (const auto& [t, l] : flown_log_ratios_)
+            if (l > centre) upper += t * (l - centre) * (l - centre);
+        kappa = (kPriorLegs * kappa0 + 2.0 * upper) / (kPriorLegs + k - 1.0);
+    }
+    if (options_.bias_prior_sd == 0.0) return {0.0, 0.0, kappa};
+    const double precision = 1.0 / (options_.bias_prior_sd * options_.bias_prior_sd) + total / kappa;
+    return {weighted / kappa / precision, 1.0 / precision, kappa};
+}
+
+double MissionSupervisor::robust_factor(double path_time, double sigmas) const {
+    const ErrorModel m = error_model();
+    const double noise = path_time > 0.0 ? m.kappa / path_time : 0.0;
+    return std::exp(m.mean + sigmas * std::sqrt(m.variance + noise));
+}
+
+double MissionSupervisor::rest_time(const std::vector<int>& route, std::size_t from) const {
+    double total = 0.0;
+    for (std::size_t k = from; k + 1 < route.size(); ++k) total += raw_leg_time(route[k], route[k + 1]);
+    return total;
+}
+
+double MissionSupervisor::raw_leg_time(int from, int to) const {
+    const int e = graph_.edge_index(from, to);
+    return edge_times_(e, graph_.edges()(e, 0) == from ? 0 : 1);
+}
+
 bool MissionSupervisor::done() const { return finished_; }
 
 double MissionSupervisor::remaining() const {
@@ -126,6 +280,7 @@ double MissionSupervisor::reserve_kept() const {
 }
 
 double MissionSupervisor::forecast_factor() const {
+    if (options_.policy == ReroutePolicy::Robust) return robust_factor_;
     if (options_.policy != ReroutePolicy::Reserve || factor_spent_) return 1.0;
     // The legs flown so far tell how optimistic the forecast is along the paths actually planned.
     const double bias =
@@ -133,10 +288,7 @@ double MissionSupervisor::forecast_factor() const {
     return bias * (1.0 + options_.forecast_margin);
 }
 
-double MissionSupervisor::leg_expected_time(int from, int to) const {
-    const int e = graph_.edge_index(from, to);
-    return edge_times_(e, graph_.edges()(e, 0) == from ? 0 : 1) * forecast_factor();
-}
+double MissionSupervisor::leg_expected_time(int from, int to) const { return raw_leg_time(from, to) * forecast_factor(); }
 
 void MissionSupervisor::finish(MissionStatus status, const std::string& message) {
     report_.status = status;
@@ -211,6 +363,25 @@ void MissionSupervisor::report_leg(double measured_time) {
     if (std::isfinite(planned) && planned > 0.0 && std::isfinite(measured_time)) {
         flown_planned_ += planned;
         flown_measured_ += measured_time;
+    }
+    if (options_.policy == ReroutePolicy::Robust) {
+        const double raw = raw_leg_time(from, to);
+        if (raw > 0.0 && measured_time > 0.0 && std::isfinite(raw))
+            flown_log_ratios_.push_back({raw, std::log(measured_time / raw)});
+        // Late: the rest no longer fits at the learnt mean; unsafe: the next leg leaves no way home
+        // at the quantile; early: the rest at the mean leaves robust_slack seconds unused.
+        const double needed = rest_time(route_, next_) * robust_factor(0.0, 0.0);
+        if (needed > remaining())
+            replan("the rest of the route (" + detail::to_text(needed) + " s at the learnt mean error) no longer "
+                   "fits the remaining " + detail::to_text(remaining()) + " s");
+        else if (next_ + 1 < route_.size() && !way_home_fits(current_, route_[next_ + 1], remaining()))
+            replan("after the leg to " + std::to_string(route_[next_ + 1]) + " the way home would not fit the "
+                   "remaining " + detail::to_text(remaining()) + " s at the pessimistic quantile");
+        else if (remaining() - needed >= options_.robust_slack && options_.robust_slack > 0.0)
+            replan("the rest of the route (" + detail::to_text(needed) + " s at the learnt mean error) leaves " +
+                   detail::to_text(remaining() - needed) + " s of the remaining " + detail::to_text(remaining()) +
+                   " s: time to buy more nodes");
+        return;
     }
     if (options_.policy == ReroutePolicy::Paper) {
         if (measured_time > expected + options_.reroute_tolerance)

@@ -497,6 +497,10 @@ class MissionOptions:
     early_gain: float
     forecast_margin: float
     learn_forecast_error: bool
+    bias_prior_sd: float
+    leg_error_sd: float
+    robust_sigmas: float
+    robust_slack: float
     charge_compute_time: bool
     reroute_tolerance: float
     def __init__(self) -> None: ...

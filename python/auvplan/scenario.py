@@ -38,6 +38,12 @@ def _toml_string(text: str) -> str:
     return '"' + "".join(out) + '"'
 
 
+_MISSION_DEFAULTS = _core.MissionOptions()
+#: The scenario keys that set MissionOptions fields of the same name.
+POLICY_SETTINGS = ("reserve", "early_gain", "forecast_margin", "learn_forecast_error", "bias_prior_sd",
+                   "leg_error_sd", "robust_sigmas", "robust_slack", "reroute_tolerance")
+
+
 @dataclasses.dataclass
 class Scenario:
     """A mission set-up; every field is a plain number or string so that it round-trips through TOML."""
@@ -60,6 +66,18 @@ class Scenario:
     #: 0: the planners see the truth, as in the paper.
     forecast_error: float = 0.0
     policy: str = "paper"
+    #: The supervisor's policy settings (MissionOptions; docs/mission.md): reserve policy reserve,
+    #: early_gain, forecast_margin, learn_forecast_error; robust policy bias_prior_sd, leg_error_sd,
+    #: robust_sigmas, robust_slack; paper policy reroute_tolerance. run_mission's options override them.
+    reserve: float = _MISSION_DEFAULTS.reserve
+    early_gain: float = _MISSION_DEFAULTS.early_gain
+    forecast_margin: float = _MISSION_DEFAULTS.forecast_margin
+    learn_forecast_error: bool = _MISSION_DEFAULTS.learn_forecast_error
+    bias_prior_sd: float = _MISSION_DEFAULTS.bias_prior_sd
+    leg_error_sd: float = _MISSION_DEFAULTS.leg_error_sd
+    robust_sigmas: float = _MISSION_DEFAULTS.robust_sigmas
+    robust_slack: float = _MISSION_DEFAULTS.robust_slack
+    reroute_tolerance: float = _MISSION_DEFAULTS.reroute_tolerance
     #: Real data instead of the synthetic set-up (paths relative to the TOML file): waypoints (CSV or
     #: GeoJSON, see auvplan.waypoints) replace the random graph; currents (NetCDF, see
     #: auvplan.currents) replace the vortices as the truth and the forecast. origin "lat, lon" of the
@@ -124,8 +142,18 @@ class Scenario:
             value = getattr(self, name)
             if isinstance(value, bool) or not isinstance(value, (int, float)) or not (math.isfinite(value) and value >= 0):
                 raise ValueError(f"{name} = {_options.shown(value)}: must be non-negative and finite")
-        if self.policy not in ("paper", "reserve"):
-            raise ValueError(f"policy = {self.policy!r}: must be 'paper' or 'reserve'")
+        if self.policy not in ("paper", "reserve", "robust"):
+            raise ValueError(f"policy = {self.policy!r}: must be 'paper', 'reserve' or 'robust'")
+        for name in POLICY_SETTINGS:
+            value = getattr(self, name)
+            if name == "learn_forecast_error":
+                if not isinstance(value, bool):
+                    raise ValueError(f"{name} = {_options.shown(value)}: must be true or false")
+                continue
+            if isinstance(value, bool) or not isinstance(value, (int, float)) or not (math.isfinite(value) and value >= 0):
+                raise ValueError(f"{name} = {_options.shown(value)}: must be non-negative and finite")
+        if not self.leg_error_sd > 0:
+            raise ValueError(f"leg_error_sd = {self.leg_error_sd}: must be positive")
         _options.seed_value(self.seed)
         for name in ("waypoints", "currents", "origin", "start", "target", "currents_u", "currents_v",
                      "currents_grid", "currents_depths", "currents_s_level", "currents_time_origin",
@@ -372,7 +400,12 @@ class Scenario:
         lines = ["# auvplan scenario", "[scenario]"]
         for f in dataclasses.fields(self):
             value = getattr(self, f.name)
-            lines.append(f"{f.name} = {_toml_string(value)}" if isinstance(value, str) else f"{f.name} = {value!r}")
+            if isinstance(value, str):
+                lines.append(f"{f.name} = {_toml_string(value)}")
+            elif isinstance(value, bool):
+                lines.append(f"{f.name} = {'true' if value else 'false'}")
+            else:
+                lines.append(f"{f.name} = {value!r}")
         return "\n".join(lines) + "\n"
 
     def save(self, path: Union[str, Path]) -> None:
@@ -402,7 +435,7 @@ class Scenario:
             if isinstance(default, float) and isinstance(value, int) and not isinstance(value, bool):
                 value = _options.coerce(f"scenario.{name}", value, "float")
             if type(value) is not type(default):
-                kind = {int: "an integer", float: "a number", str: "a string"}[type(default)]
+                kind = {int: "an integer", float: "a number", str: "a string", bool: "true or false"}[type(default)]
                 raise ValueError(f"scenario.{name} = {_options.shown(value)}: must be {kind}")
             setattr(s, name, value)
         s.validate()
@@ -428,8 +461,10 @@ class Scenario:
 def run_mission(scenario: Scenario, seed: int = 0, **options: Any) -> "_core.MissionReport":
     """Fly the scenario's mission: plan in the forecast field, fly through the truth.
 
-    seed: the planners' seed (and the forecast error's). options: policy ("paper" | "reserve"),
-    reserve, early_gain, reroute_tolerance, charge_compute_time, and the planners' options prefixed route_ or path_
+    seed: the planners' seed (and the forecast error's). options: policy ("paper" | "reserve" |
+    "robust"), reserve, early_gain, forecast_margin, learn_forecast_error (reserve), bias_prior_sd,
+    leg_error_sd, robust_sigmas, robust_slack (robust), reroute_tolerance (paper),
+    charge_compute_time, and the planners' options prefixed route_ or path_
     (route_objective "score_fill" (default) | "score" | "time_fit", route_solver, route_kicks,
     path_solver, path_iterations, ...).
     """
@@ -437,6 +472,8 @@ def run_mission(scenario: Scenario, seed: int = 0, **options: Any) -> "_core.Mis
     scenario.validate()
     o = _core.MissionOptions()
     o.policy = scenario.policy
+    for name in POLICY_SETTINGS:
+        setattr(o, name, getattr(scenario, name))
     targets = _options.fields(o, exclude=("route", "path", "edge_cost_model"))
     targets.update(_options.fields(o.route, "route_", exclude=("settings",)))
     targets.update(_options.fields(o.route.settings.foa, "route_", exclude=("seed", "initial_population", "callback")))

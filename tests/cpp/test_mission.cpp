@@ -4,6 +4,7 @@
 #include <auvplan/mission.hpp>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 using namespace auvplan;
@@ -378,4 +379,87 @@ TEST(MissionByHand, ReservePolicyDecisions) {
         MissionSupervisor m(d.graph, d.still, d.vehicle, 2600.0, 0, 2, o);
         EXPECT_EQ(m.planned_route(), (std::vector<int>{0, 1, 2}));
     }
+}
+
+TEST(MissionByHand, RobustPolicyTakesTheWayHomeWhenALateLegShowsTheForecastOptimistic) {
+    // Priors: bias sd 0.05, leg noise sd 0.05 at 600 s (kappa 1.5 s); 4 sigmas. At the start the
+    // bias is unknown: routes fill the battery at the forecast (the learnt mean, 0), so 0-1-3-2
+    // (2 414.2 s); its first leg keeps a way home, 0-1 then 1-2 (2 000 s): exp(4 sqrt(0.0025 +
+    // 1.5 / 2 000)) x 2 000 = 2 512.3 s of 2 900.
+    const Diamond d;
+    MissionSupervisor m(d.graph, d.still, d.vehicle, 2900.0, 0, 2, by_hand(ReroutePolicy::Robust));
+    EXPECT_EQ(m.planned_route(), (std::vector<int>{0, 1, 3, 2}));
+    m.plan_next_leg();
+    m.report_leg(1250.0);  // 25 % late: the bias's posterior mean 0.625 log(1.25) = 0.139, var 0.00094
+    // The rest at the mean, exp(0.139) x 1 414.2 = 1 626 s, still fits the 1 650 left, but after
+    // 1-3 the way home 3-2 would not: exp(0.139 + 4 sqrt(0.00094 + 1.5 / 1 414.2)) x 1 414.2 =
+    // 1 944 s. Re-planned: 1-3 is ruled out, 1-2 keeps a way home (1 401 s).
+    MissionReport r = m.report();
+    ASSERT_EQ(r.reroutes.size(), 1u);
+    EXPECT_NE(r.reroutes[0].reason.find("way home"), std::string::npos) << r.reroutes[0].reason;
+    EXPECT_EQ(m.planned_route(), (std::vector<int>{1, 2}));
+    m.plan_next_leg();
+    m.report_leg(1250.0);
+    r = m.report();
+    EXPECT_EQ(r.status, MissionStatus::Completed);
+    EXPECT_NEAR(r.remaining_time, 400.0, 1e-9);
+    EXPECT_EQ(r.policy, ReroutePolicy::Robust);
+    // The paper policy, at the same late legs, keeps the detour (1 414.2 s fits 1 650 at the
+    // forecast) and runs out on it.
+    MissionSupervisor paper(d.graph, d.still, d.vehicle, 2900.0, 0, 2, by_hand(ReroutePolicy::Paper));
+    while (!paper.done()) {
+        paper.plan_next_leg();  // in still water at 1 m/s a leg's time is its length
+        const auto& route = paper.planned_route();
+        const auto here = std::find(route.begin(), route.end(), paper.current_node());
+        ASSERT_NE(here + 1, route.end());
+        paper.report_leg(1.25 * (d.graph.position(*(here + 1)) - d.graph.position(*here)).norm());
+    }
+    EXPECT_EQ(paper.report().status, MissionStatus::BatteryExhausted);
+}
+
+TEST(MissionByHand, RobustPolicyBuysNodesWhenTheForecastProvesPessimistic) {
+    // 2 sigmas, 2 410 s: the detour (2 414.2 s) does not fit at the forecast; 0-1-2 does and
+    // keeps its way home (exp(2 x 0.057) x 2 000 = 2 241.5 s at the quantile).
+    const Diamond d;
+    MissionOptions o = by_hand(ReroutePolicy::Robust);
+    o.robust_sigmas = 2.0;
+    MissionSupervisor m(d.graph, d.still, d.vehicle, 2410.0, 0, 2, o);
+    EXPECT_EQ(m.planned_route(), (std::vector<int>{0, 1, 2}));
+    m.plan_next_leg();
+    m.report_leg(800.0);  // 20 % early: posterior mean 0.625 log(0.8) = -0.139
+    // 1-2 at the mean takes exp(-0.139) x 1 000 = 870 s of 1 610: 740 s of slack, re-plan; the
+    // detour takes 1 230 s at the mean and keeps its way home (1 345 s at the quantile): bought.
+    MissionReport r = m.report();
+    ASSERT_EQ(r.reroutes.size(), 1u);
+    EXPECT_NE(r.reroutes[0].reason.find("buy more nodes"), std::string::npos) << r.reroutes[0].reason;
+    EXPECT_EQ(m.planned_route(), (std::vector<int>{1, 3, 2}));
+    m.plan_next_leg();
+    m.report_leg(0.8 * 0.5 * d.detour);
+    m.plan_next_leg();
+    m.report_leg(0.8 * 0.5 * d.detour);
+    r = m.report();
+    EXPECT_EQ(r.status, MissionStatus::Completed);
+    EXPECT_EQ(r.visited, (std::vector<int>{0, 1, 3, 2}));
+    EXPECT_NEAR(r.remaining_time, 2410.0 - 800.0 - 0.8 * d.detour, 1e-6);
+}
+
+TEST(MissionByHand, RobustPolicyRefusesToStartWithoutAWayHome) {
+    // With 2 300 s the only way, 0-1-2 (2 000 s), fits at the forecast but not at the quantile
+    // (2 512.3 s): the robust policy does not set out (nothing is lost by not setting out), and
+    // says why; the paper policy does.
+    const Diamond d;
+    MissionSupervisor m(d.graph, d.still, d.vehicle, 2300.0, 0, 2, by_hand(ReroutePolicy::Robust));
+    EXPECT_TRUE(m.done());
+    EXPECT_EQ(m.report().status, MissionStatus::InfeasibleStart);
+    EXPECT_NE(m.report().message.find("pessimistic quantile"), std::string::npos) << m.report().message;
+    MissionSupervisor paper(d.graph, d.still, d.vehicle, 2300.0, 0, 2, by_hand(ReroutePolicy::Paper));
+    EXPECT_FALSE(paper.done());
+    MissionOptions bad = by_hand(ReroutePolicy::Robust);
+    bad.leg_error_sd = 0.0;
+    EXPECT_THROW(MissionSupervisor(d.graph, d.still, d.vehicle, 2600.0, 0, 2, bad), std::invalid_argument);
+    bad = by_hand(ReroutePolicy::Robust);
+    bad.robust_sigmas = -1.0;
+    EXPECT_THROW(MissionSupervisor(d.graph, d.still, d.vehicle, 2600.0, 0, 2, bad), std::invalid_argument);
+    EXPECT_EQ(reroute_policy_from_string("robust"), ReroutePolicy::Robust);
+    EXPECT_EQ(to_string(ReroutePolicy::Robust), "robust");
 }

@@ -190,6 +190,12 @@ CASES = [
     ("M72", "a Dask scheduler address that no scheduler answers",
      lambda t: ap.experiment.batch(ap.Scenario(n_nodes=10), 1, Path(t) / "b", scheduler="nonsense"),
      "scheduler = 'nonsense': no Dask scheduler answers there"),
+    ("M73", "a robust policy setting out of range in a scenario",
+     lambda t: _toml(t, "[scenario]\npolicy = \"robust\"\nrobust_sigmas = -1.0\n"),
+     r"robust_sigmas = -1.0: must be non-negative and finite"),
+    ("M74", "a policy switch that is not true or false",
+     lambda t: _toml(t, "[scenario]\nlearn_forecast_error = 1\n"),
+     r"scenario.learn_forecast_error = 1: must be true or false"),
 ]
 
 

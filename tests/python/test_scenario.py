@@ -89,3 +89,54 @@ def test_run_mission_bad_options():
         ap.run_mission(ap.Scenario.paper(0), warp=1)
     with pytest.raises(ValueError, match="reserve"):
         ap.run_mission(ap.Scenario.paper(0), reserve=-1.0)
+
+
+def test_policy_settings_are_scenario_keys(tmp_path):
+    s = ap.Scenario.paper(2)
+    s.policy = "robust"
+    s.robust_sigmas = 2.5
+    s.leg_error_sd = 0.08
+    s.learn_forecast_error = False
+    s.reserve = 120.0
+    path = tmp_path / "robust.toml"
+    s.save(path)
+    assert "learn_forecast_error = false" in path.read_text()
+    assert ap.Scenario.load(path) == s
+    defaults = ap.MissionOptions()
+    for name in ("reserve", "early_gain", "forecast_margin", "learn_forecast_error", "bias_prior_sd", "leg_error_sd",
+                 "robust_sigmas", "robust_slack", "reroute_tolerance"):
+        assert getattr(ap.Scenario(), name) == getattr(defaults, name), name
+    with pytest.raises(ValueError, match="robust_sigmas"):
+        ap.Scenario.from_toml("[scenario]\nrobust_sigmas = -1.0\n")
+    with pytest.raises(ValueError, match="leg_error_sd"):
+        ap.Scenario.from_toml("[scenario]\nleg_error_sd = 0.0\n")
+    with pytest.raises(ValueError, match="learn_forecast_error"):
+        ap.Scenario.from_toml("[scenario]\nlearn_forecast_error = 1\n")
+    # The scenario's settings reach the supervisor; run_mission's options override them.
+    r = ap.run_mission(s, seed=2, **QUICK)
+    assert r.policy == "robust"
+    with pytest.raises(ValueError, match="robust_sigmas"):
+        ap.run_mission(s, robust_sigmas=-2.0, **QUICK)
+
+
+def test_robust_policy_over_seeded_missions():
+    # A statistical test on fixed seeds (not a timing test): 24 missions with a forecast error of
+    # 0.2, each policy on the same missions. The robust policy exhausts no battery and still uses
+    # most of it; the paper policy, which trusts the forecast, runs out on some.
+    runs = {}
+    for policy in ("paper", "robust"):
+        out = []
+        for k in range(24):
+            s = ap.Scenario.paper(k)
+            s.forecast_error = 0.2
+            s.policy = policy
+            out.append(ap.run_mission(s, seed=k))
+        runs[policy] = out
+    robust = runs["robust"]
+    assert not any(r.status == "battery_exhausted" for r in robust), [r.message for r in robust]
+    completed = [r for r in robust if r.status == "completed"]
+    assert len(completed) >= 20 and all(r.remaining_time >= 0 for r in completed)
+    # A mission that does not set out says why: its way home does not fit at the quantile.
+    assert all("pessimistic quantile" in r.message for r in robust if r.status == "infeasible_start")
+    assert sum(r.route_time / r.battery_time for r in completed) / len(completed) >= 0.95
+    assert any(r.status == "battery_exhausted" for r in runs["paper"])

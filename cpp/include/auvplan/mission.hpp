@@ -3,8 +3,10 @@
 // fly its legs one by one, and re-route from the current node when a leg took longer than
 // expected. It can run a whole simulated mission, or be driven a leg at a time by vehicle
 // software that reports the leg time it measured.
+#include <functional>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -22,6 +24,9 @@ enum class ReroutePolicy {
     Paper,    ///< only when a leg overran its expected time (T_℘ > t_ij), as in Fig. 1
     Reserve,  ///< whenever the rest of the route no longer fits the remaining time minus a reserve,
               ///< and when legs came in early by enough to buy more nodes
+    Robust,   ///< routes fill the battery at the forecast error learnt from the legs flown, and every
+              ///< leg keeps a way home that fits at a pessimistic quantile; re-plans when either fails,
+              ///< or when the rest leaves slack
 };
 ReroutePolicy reroute_policy_from_string(const std::string& name);
 std::string to_string(ReroutePolicy policy);
@@ -48,6 +53,21 @@ struct MissionOptions {
     /// ... and by the bias the legs flown so far showed: their flown time over their planned
     /// time (never below 1), so that a forecast that proved optimistic is not trusted again.
     bool learn_forecast_error = true;
+    /// Robust policy: a leg's time is its expected time t_ij times exp(bias + noise), the bias
+    /// one per mission (how wrong the forecast is along the routes flown) and the noise one per
+    /// leg, of variance inversely proportional to the leg's time (errors build up along a path);
+    /// both are learnt from the legs flown (a normal-normal Bayesian update of the bias, the
+    /// noise from the slow legs' residuals), starting from these prior standard deviations (the
+    /// noise's for a leg of 600 s).
+    double bias_prior_sd = 0.05;
+    double leg_error_sd = 0.05;
+    /// Robust policy: the way home (the next leg, then the fastest path to the target) must fit
+    /// the remaining time at this many standard deviations of its predicted log time (the bias's
+    /// uncertainty and the legs' spread) above its mean.
+    double robust_sigmas = 4.0;
+    /// Robust policy: re-plan to buy nodes when the rest of the route at the learnt mean error
+    /// leaves at least this many seconds of the battery unused.
+    double robust_slack = 60.0;
     /// Charge the planners' compute time against the battery.
     bool charge_compute_time = false;
     /// Paper policy: a leg is late (and the route re-planned) when it took more than its expected
@@ -142,14 +162,35 @@ private:
     /// forecast factor; when nothing fits and may_spend_margins, the reserve and then the factor
     /// are given up. The compute time of every attempt is booked.
     Route plan_from(int node, double time_left, bool may_spend_margins = true);
+    /// Robust policy: a route from `node` that fills time_left at the learnt mean error and whose
+    /// first leg keeps a way home at the pessimistic quantile (way_home_fits); else the fastest way
+    /// home (at the start only if it keeps one itself). attempt(budget, factor, first_legs) plans
+    /// with the expected times times factor and without the edges first_legs.
+    Route plan_robust(int node, double time_left, bool may_spend_margins,
+                      const std::function<Route(double, double, const std::vector<int>&)>& attempt);
+    /// Robust policy: whether the leg from -> next, then the fastest path home from next on edges
+    /// not flown, fits time_left at the pessimistic quantile.
+    bool way_home_fits(int from, int next, double time_left) const;
     void finish(MissionStatus status, const std::string& message);
     double remaining() const;
     double leg_expected_time(int from, int to) const;
     /// The time kept back from plans: the reserve under the reserve policy until a plan needed it.
     double reserve_kept() const;
     /// What expected times are scaled by: 1 under the paper policy; the margin times the learnt
-    /// bias under the reserve policy, until a plan needed it given up.
+    /// bias under the reserve policy, until a plan needed it given up; under the robust policy
+    /// the factor the last route was planned with (the learnt mean error).
     double forecast_factor() const;
+    /// Robust policy: the learnt error model (the bias's posterior mean and variance; kappa, a
+    /// path's noise variance times its time) and the factor exp(mean + sigmas * sd) for a path of
+    /// `path_time` seconds, sd^2 = variance + kappa / path_time.
+    struct ErrorModel {
+        double mean, variance, kappa;
+    };
+    ErrorModel error_model() const;
+    double robust_factor(double path_time, double sigmas) const;
+    /// The expected time (unscaled) of a route from index `from` on, and of one leg.
+    double rest_time(const std::vector<int>& route, std::size_t from) const;
+    double raw_leg_time(int from, int to) const;
 
     const OperatingGraph& graph_;
     const CurrentField& field_;
@@ -167,6 +208,9 @@ private:
     bool reserve_spent_ = false;  ///< a plan needed the reserve
     double flown_planned_ = 0.0, flown_measured_ = 0.0;  ///< Σ planned and Σ flown leg times (s)
     bool factor_spent_ = false;     ///< a plan needed the forecast factor given up
+    std::vector<std::pair<double, double>> flown_log_ratios_;  ///< robust: (t_ij, log(flown / t_ij)) per leg
+    double robust_factor_ = 1.0;    ///< robust: the factor the route flown was planned with
+    std::vector<std::vector<std::pair<int, int>>> neighbours_;  ///< per node: (neighbour, edge)
     std::string margin_note_;       ///< what the last plan had to give up, for its re-route record
     double last_budget_ = 0.0;    ///< the budget the last plan was given (s)
     bool has_path_ = false;
