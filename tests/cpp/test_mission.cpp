@@ -211,7 +211,7 @@ TEST(Mission, RejectsMisuse) {
 // can be worked out by hand:
 //
 //            3 (1500, 500)
-//           /  \
+//           /  \   (a detour of two legs)
 //   0 ---- 1 ---- 2        0-1 and 1-2: 1000 s; 1-3 and 3-2: 707.1 s
 //
 // Start 0, target 2. With 2 414.2 s or more the route is 0-1-3-2 (all four nodes), else 0-1-2.
