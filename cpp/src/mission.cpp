@@ -3,7 +3,6 @@
 #include <cmath>
 #include <functional>
 #include <limits>
-#include <queue>
 #include <set>
 #include <stdexcept>
 
@@ -76,12 +75,6 @@ MissionSupervisor::MissionSupervisor(const OperatingGraph& graph, const CurrentF
     require_data_times(field_, battery_time, "planning_field");
     edge_times_ = expected_edge_times(graph_, vehicle_, options_.edge_cost_model, &field_);
     report_.dropped_edges = dropped_edges(graph_, edge_times_, vehicle_, &field_);
-    neighbours_.assign(static_cast<std::size_t>(graph_.n_nodes()), {});
-    for (int e = 0; e < graph_.n_edges(); ++e) {
-        const int a = graph_.edges()(e, 0), b = graph_.edges()(e, 1);
-        neighbours_[static_cast<std::size_t>(a)].push_back({b, e});
-        neighbours_[static_cast<std::size_t>(b)].push_back({a, e});
-    }
     if (!report_.dropped_edges.empty()) {
         const DroppedEdge& d = report_.dropped_edges.front();
         report_.warnings.push_back(std::to_string(report_.dropped_edges.size()) + " of " +
@@ -163,7 +156,7 @@ Route MissionSupervisor::plan_robust(int node, double time_left, bool may_spend_
     robust_factor_ = mean;
     std::vector<int> ruled_out;  // first legs that leave no way home
     Route route;
-    for (std::size_t round = 0; round <= neighbours_[static_cast<std::size_t>(node)].size(); ++round) {
+    for (std::size_t round = 0; round <= graph_.neighbors(node).size(); ++round) {
         route = attempt(time_left, mean, ruled_out);
         if (route.status != RouteStatus::Feasible) break;
         if (route.nodes.size() < 2 || way_home_fits(node, route.nodes[1], time_left)) return route;
@@ -196,31 +189,16 @@ Route MissionSupervisor::plan_robust(int node, double time_left, bool may_spend_
 bool MissionSupervisor::way_home_fits(int from, int next, double time_left) const {
     // The leg from -> next, then the fastest path home from next on edges not flown (nor this
     // leg's), at the quantile for a path of that time.
-    const int leg_edge = graph_.edge_index(from, next);
-    const int n = graph_.n_nodes();
-    std::vector<double> time(static_cast<std::size_t>(n), std::numeric_limits<double>::infinity());
     std::vector<char> blocked(static_cast<std::size_t>(graph_.n_edges()), 0);
     for (int e : removed_) blocked[static_cast<std::size_t>(e)] = 1;
+    const int leg_edge = graph_.edge_index(from, next);
     if (leg_edge >= 0) blocked[static_cast<std::size_t>(leg_edge)] = 1;
-    using Item = std::pair<double, int>;
-    std::priority_queue<Item, std::vector<Item>, std::greater<>> queue;
-    time[static_cast<std::size_t>(next)] = 0.0;
-    queue.push({0.0, next});
-    while (!queue.empty()) {
-        const auto [t, u] = queue.top();
-        queue.pop();
-        if (t > time[static_cast<std::size_t>(u)]) continue;
-        if (u == target_) break;
-        for (const auto& [v, e] : neighbours_[static_cast<std::size_t>(u)]) {
-            if (blocked[static_cast<std::size_t>(e)]) continue;
-            const double step = raw_leg_time(u, v);
-            if (!std::isfinite(step) || !(t + step < time[static_cast<std::size_t>(v)])) continue;
-            time[static_cast<std::size_t>(v)] = t + step;
-            queue.push({t + step, v});
-        }
-    }
-    if (!std::isfinite(time[static_cast<std::size_t>(target_)])) return false;
-    const double total = raw_leg_time(from, next) + time[static_cast<std::size_t>(target_)];
+    const double home = graph_.shortest_times(next, [&](int a, int b) {
+        return blocked[static_cast<std::size_t>(graph_.edge_index(a, b))] ? std::numeric_limits<double>::infinity()
+                                                                          : raw_leg_time(a, b);
+    })[static_cast<std::size_t>(target_)];
+    if (!std::isfinite(home)) return false;
+    const double total = raw_leg_time(from, next) + home;
     return total * robust_factor(total, options_.robust_sigmas) <= time_left * (1 + 1e-9);
 }
 

@@ -138,20 +138,15 @@ class Scenario:
                 raise ValueError(f"{name} = {_options.shown(value)}: must be positive and finite")
         if self.radius_max < self.radius_min:
             raise ValueError(f"radius_max = {self.radius_max}: must be at least radius_min = {self.radius_min}")
-        for name in ("peak_speed_ratio", "forecast_error"):
+        policy_numbers = tuple(n for n in POLICY_SETTINGS if n != "learn_forecast_error")
+        for name in ("peak_speed_ratio", "forecast_error") + policy_numbers:
             value = getattr(self, name)
             if isinstance(value, bool) or not isinstance(value, (int, float)) or not (math.isfinite(value) and value >= 0):
                 raise ValueError(f"{name} = {_options.shown(value)}: must be non-negative and finite")
         if self.policy not in ("paper", "reserve", "robust"):
             raise ValueError(f"policy = {self.policy!r}: must be 'paper', 'reserve' or 'robust'")
-        for name in POLICY_SETTINGS:
-            value = getattr(self, name)
-            if name == "learn_forecast_error":
-                if not isinstance(value, bool):
-                    raise ValueError(f"{name} = {_options.shown(value)}: must be true or false")
-                continue
-            if isinstance(value, bool) or not isinstance(value, (int, float)) or not (math.isfinite(value) and value >= 0):
-                raise ValueError(f"{name} = {_options.shown(value)}: must be non-negative and finite")
+        if not isinstance(self.learn_forecast_error, bool):
+            raise ValueError(f"learn_forecast_error = {_options.shown(self.learn_forecast_error)}: must be true or false")
         if not self.leg_error_sd > 0:
             raise ValueError(f"leg_error_sd = {self.leg_error_sd}: must be positive")
         _options.seed_value(self.seed)

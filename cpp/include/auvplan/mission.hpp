@@ -210,7 +210,6 @@ private:
     bool factor_spent_ = false;     ///< a plan needed the forecast factor given up
     std::vector<std::pair<double, double>> flown_log_ratios_;  ///< robust: (t_ij, log(flown / t_ij)) per leg
     double robust_factor_ = 1.0;    ///< robust: the factor the route flown was planned with
-    std::vector<std::vector<std::pair<int, int>>> neighbours_;  ///< per node: (neighbour, edge)
     std::string margin_note_;       ///< what the last plan had to give up, for its re-route record
     double last_budget_ = 0.0;    ///< the budget the last plan was given (s)
     bool has_path_ = false;
