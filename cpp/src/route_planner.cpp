@@ -309,12 +309,20 @@ Route RoutePlanner::plan(const OperatingGraph& graph, const RouteRequest& reques
         auto work = [&](detail::RouteContext& local) {
             for (int c = next_chain++; c < complete && !local.expired(); c = next_chain++) {
                 const auto sc = static_cast<std::size_t>(c);
-                // Chains start from the FOA's best, then from the empty route filled with a greed
-                // of their own (insertion by score / detour^greed: 0 takes the highest scores
-                // wherever they are, which is what finds remote clusters of high scores).
+                // Chains start from the FOA's best, then from the fastest walk through a node
+                // drawn at random (a region of its own: greedy insertion from the start alone fills
+                // the start's neighbourhood, and on clustered points no kick leaves it), filled
+                // with a greed of their own (insertion by score / detour^greed: 0 takes the
+                // highest scores wherever they are, which is what finds remote clusters of high
+                // scores).
                 constexpr double kGreed[] = {0.0, 0.5, 0.25, 1.0, 2.0};
                 const double greed = c == 0 ? 1.0 : kGreed[(c - 1) % 5];
-                detail::Walk w = c == 0 ? best : local.fastest_walk();
+                detail::Walk w = best;
+                if (c > 0) {
+                    detail::Rng draw(seeds[sc] ^ 0x9e3779b97f4a7c15ULL);
+                    const std::vector<int>& reachable = local.reachable();
+                    w = local.walk_through(reachable[static_cast<std::size_t>(draw.index(reachable.size()))]);
+                }
                 local.perturb_and_improve(w, o.kicks / chains, seeds[sc], record, greed);
                 if (local.collects_all(w)) {
                     int seen = complete.load();

@@ -31,6 +31,12 @@ constexpr std::size_t kEveryGap = 1 << 13;
 constexpr std::size_t kSearchedLegs = 1 << 16;
 /// The iterated local search stops after this many kicks without a better route.
 constexpr int kPatience = 120;
+/// The share of kicks that remove a long run of stops, on routes of kRegionKickStops to
+/// kRegionKickScale stops; on longer routes the share falls as 1 / stops, so that their cost
+/// (each refills 20-60 % of the route) stays that of a route of kRegionKickScale stops.
+constexpr double kRegionKicks = 0.03;
+constexpr std::size_t kRegionKickStops = 8;
+constexpr std::size_t kRegionKickScale = 200;
 
 }  // namespace
 
@@ -269,6 +275,14 @@ Walk RouteContext::fastest_walk() const {
     close(w, edges, used);  // fits: the request is feasible
     w.score = walk_score(w.nodes);
     return w;
+}
+
+Walk RouteContext::walk_through(int via) const {
+    Walk w;
+    if (expand({start_, via, target_}, w) && w.time <= budget_ * (1 + kSlack)) return w;
+    for (int u : near(via))  // a round trip cannot go and come back on one edge
+        if (expand({start_, via, u, target_}, w) && w.time <= budget_ * (1 + kSlack)) return w;
+    return fastest_walk();
 }
 
 Walk RouteContext::decode(const Eigen::VectorXd& priority) const {
@@ -886,10 +900,17 @@ void RouteContext::perturb_and_improve(Walk& walk, int kicks, std::uint64_t seed
         const std::vector<int> before = stops;
         const std::size_t interior = stops.size() - 2;
         if (interior == 0) break;
-        // Remove 1 .. max(3, 15 %, at most 12) of the stops, as a run or scattered.
+        // Remove 1 .. max(3, 15 %, at most 12) of the stops, as a run or scattered; now and then
+        // a run of 20-60 % of them, so that the route can leave a region for another (on
+        // clustered points no small kick moves a route from one cluster to the next).
         const std::size_t most = std::max<std::size_t>(3, std::min<std::size_t>(12, interior * 15 / 100));
-        const std::size_t drop = 1 + static_cast<std::size_t>(rng.index(std::min<std::uint64_t>(most, interior)));
-        if (rng.uniform01() < 0.5) {
+        const double region_share =
+            kRegionKicks * std::min(1.0, static_cast<double>(kRegionKickScale) / static_cast<double>(interior));
+        const bool region = interior >= kRegionKickStops && rng.uniform01() < region_share;
+        const std::size_t drop =
+            region ? static_cast<std::size_t>(static_cast<double>(interior) * (0.2 + 0.4 * rng.uniform01())) + 1
+                   : 1 + static_cast<std::size_t>(rng.index(std::min<std::uint64_t>(most, interior)));
+        if (region || rng.uniform01() < 0.5) {
             const std::size_t first = 1 + static_cast<std::size_t>(rng.index(interior - drop + 1));
             stops.erase(stops.begin() + static_cast<std::ptrdiff_t>(first),
                         stops.begin() + static_cast<std::ptrdiff_t>(first + drop));

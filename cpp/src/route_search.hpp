@@ -64,6 +64,9 @@ public:
                              const std::function<void(const Walk&)>& on_better = nullptr, double greed = 1.0) const;
     /// The fastest start -> target walk: nothing collected on the way but what lies on it.
     Walk fastest_walk() const;
+    /// The fastest walk start -> via -> target (via a neighbour of via when a round trip would
+    /// take one edge twice); the fastest walk when none fits the budget.
+    Walk walk_through(int via) const;
 
     /// The search stops at this moment (every operator asks often), returning the best walk it
     /// has; the default is never.

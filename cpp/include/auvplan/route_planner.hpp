@@ -79,15 +79,16 @@ struct RoutePlannerOptions {
     SolverSettings settings;
     /// "foa+ls": FOA generations (each decoded route improved by local search; it replaces
     /// settings.foa.iterations, which is the plain FOA's), local search passes per decoded route,
-    /// and the iterated local search that follows: kicks (one to 15 % of the stops removed, then
-    /// a full local search) shared by the chain from the FOA's best and `restarts` further
-    /// chains; a chain stops early after max(120, stops) kicks without a better route.
+    /// and the iterated local search that follows: kicks (one to 15 % of the stops removed, or
+    /// in 3 % of the kicks, fewer above 200 stops, a run of 20-60 % of them, then a full local
+    /// search) shared by the chain from the FOA's best and `restarts` further chains; a chain
+    /// stops early after max(120, stops) kicks without a better route.
     int memetic_iterations = 6;
     int local_search_rounds = 2;
     int kicks = 5000;
     /// Further iterated-local-search chains, sharing the kicks ("foa+ls"): each starts from the
-    /// empty route filled by insertion with a greed of its own (score / detour^g, g = 0, 0.5,
-    /// 0.25, 1, 2 in turn).
+    /// fastest route through a node drawn at random (by the seed), filled by insertion with a
+    /// greed of its own (score / detour^g, g = 0, 0.5, 0.25, 1, 2 in turn).
     int restarts = 9;
     /// Workers that run the chains ("foa+ls"), each on a core of its own. The result for a seed
     /// does not depend on it unless the time limit cuts the search short.
