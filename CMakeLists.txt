@@ -147,5 +147,9 @@ if(AUVPLAN_BUILD_TESTS)
   if(AUVPLAN_BUILD_EXAMPLES)
     add_test(NAME example.vehicle_leg COMMAND auvplan_example_vehicle)
     add_test(NAME example.readme COMMAND auvplan_readme_example)
+    # The README's install steps, as written, against an install of this build.
+    add_test(NAME readme.install
+             COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DBUILD_DIR=${CMAKE_BINARY_DIR}
+                     -DWORK=${CMAKE_BINARY_DIR}/readme_install -P ${PROJECT_SOURCE_DIR}/tests/readme_install.cmake)
   endif()
 endif()
