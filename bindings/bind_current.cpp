@@ -47,7 +47,22 @@ std::vector<Eigen::MatrixXd> snapshots(py::handle obj, const std::string& name, 
     return out;
 }
 
-py::array_t<double> batch_velocity(const CurrentField& f, py::handle points, py::handle t) {
+/// A single point (x, y[, z]) is a one-row batch whose answer is one (u, v) pair: what a user
+/// asking about one place passes and expects back.
+bool one_point(py::handle points) {
+    return py::module_::import("numpy").attr("ndim")(points).cast<int>() == 1;
+}
+
+py::object as_batch(py::handle points) {
+    return one_point(points) ? py::module_::import("numpy").attr("reshape")(points, py::make_tuple(1, -1))
+                             : py::reinterpret_borrow<py::object>(points);
+}
+
+py::object answer(py::array_t<double> v, bool one) { return one ? v.attr("reshape")(2) : py::object(v); }
+
+py::object batch_velocity(const CurrentField& f, py::handle given, py::handle t) {
+    const bool one = one_point(given);
+    const py::object points = as_batch(given);
     const Eigen::MatrixXd p = to_matrix(points, "points", 2, 3);
     Eigen::MatrixX2d v;
     auto np = py::module_::import("numpy");
@@ -60,11 +75,13 @@ py::array_t<double> batch_velocity(const CurrentField& f, py::handle points, py:
         py::gil_scoped_release release;
         v = f.velocity(p, times);
     }
-    return to_numpy(v);
+    return answer(to_numpy(v), one);
 }
 
 /// The planners' lookup at points (m,2|3): NaN where there is no water or no data.
-py::array_t<double> batch_sample(const CurrentField& f, py::handle points, py::handle t) {
+py::object batch_sample(const CurrentField& f, py::handle given, py::handle t) {
+    const bool one = one_point(given);
+    const py::object points = as_batch(given);
     const Eigen::MatrixXd p = to_matrix(points, "points", 2, 3);
     auto np = py::module_::import("numpy");
     const bool one_time = np.attr("ndim")(t).cast<int>() == 0;
@@ -76,7 +93,7 @@ py::array_t<double> batch_sample(const CurrentField& f, py::handle points, py::h
         for (Eigen::Index k = 0; k < p.rows(); ++k)
             v.row(k) = f.sample(p(k, 0), p(k, 1), p.cols() == 3 ? p(k, 2) : 0.0, times(k)).transpose();
     }
-    return to_numpy(v);
+    return answer(to_numpy(v), one);
 }
 
 }  // namespace
@@ -85,7 +102,8 @@ void bind_current(py::module_& m) {
     py::class_<CurrentField, std::shared_ptr<CurrentField>>(m, "CurrentField",
                                                             "A 2D current field (u east, v north, m/s)")
         .def("velocity", &batch_velocity, py::arg("points"), py::arg("t") = 0.0,
-             "Current at points (m,2|3) at time t (scalar, or one per point): (m,2) array of (u, v)")
+             "Current at points (m,2|3) at time t (scalar, or one per point): (m,2) array of (u, v); "
+             "a single point (x, y[, z]) gives one (u, v)")
         .def("sample", &batch_sample, py::arg("points"), py::arg("t") = 0.0,
              "The planners' lookup: like velocity, but NaN (no water or no data: forbidden) where velocity "
              "would raise DomainError under out_of_domain='error'")
@@ -97,7 +115,8 @@ void bind_current(py::module_& m) {
                                "(first, last) time the field has data for (s); (-inf, inf) when steady")
         .def_property_readonly("out_of_domain", [](const CurrentField& f) { return policy_name(f.policy()); });
 
-    py::class_<UniformCurrentField, CurrentField, std::shared_ptr<UniformCurrentField>>(m, "UniformCurrentField")
+    py::class_<UniformCurrentField, CurrentField, std::shared_ptr<UniformCurrentField>>(
+        m, "UniformCurrentField", "The same horizontal current (u east, v north; m/s) everywhere and at all times")
         .def(py::init([](py::object u, py::object v) {
                  return std::make_shared<UniformCurrentField>(to_double(u, "u"), to_double(v, "v"));
              }),

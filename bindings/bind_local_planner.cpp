@@ -18,7 +18,9 @@ void bind_local_planner(py::module_& m) {
         .def_readwrite("z_min", &MapBounds::z_min)
         .def_readwrite("z_max", &MapBounds::z_max);
 
-    py::class_<LocalPathProblemOptions>(m, "LocalPathProblemOptions")
+    py::class_<LocalPathProblemOptions>(m, "LocalPathProblemOptions",
+                                        "How one leg is posed: B-spline control points and degree, samples, the search "
+                                        "box margins, the map bounds and the path cost")
         .def(py::init<>())
         .def_readwrite("control_points", &LocalPathProblemOptions::control_points)
         .def_readwrite("degree", &LocalPathProblemOptions::degree)
@@ -68,7 +70,9 @@ void bind_local_planner(py::module_& m) {
             return to_numpy_vector(p.fit(to_matrix(poly, "polyline", 3)));
         }, py::arg("polyline"));
 
-    py::class_<LocalPathOptions>(m, "LocalPathOptions")
+    py::class_<LocalPathOptions>(m, "LocalPathOptions",
+                                 "How one leg is planned: the problem, the solver and its settings, the reference "
+                                 "stage, the polish and the output sampling")
         .def(py::init<>())
         .def_readwrite("solver", &LocalPathOptions::solver)
         .def_readwrite("settings", &LocalPathOptions::settings)

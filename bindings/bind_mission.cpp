@@ -45,20 +45,29 @@ private:
 }  // namespace
 
 void bind_mission(py::module_& m) {
-    py::class_<MissionOptions>(m, "MissionOptions")
+    py::class_<MissionOptions>(m, "MissionOptions",
+                               "How a mission is flown: the route and path planners' options, the edge cost model, "
+                               "the re-routing policy (paper, reserve, robust) and its settings")
         .def(py::init<>())
-        .def_readwrite("route", &MissionOptions::route)
-        .def_readwrite("path", &MissionOptions::path)
+        .def_readwrite("route", &MissionOptions::route, "The route planner's options (objective score_fill by default)")
+        .def_readwrite("path", &MissionOptions::path, "The local path planner's options for every leg")
         .def_property(
             "edge_cost_model", [](const MissionOptions& o) { return to_string(o.edge_cost_model); },
-            [](MissionOptions& o, const std::string& name) { o.edge_cost_model = cost_model_from_string(name); })
+            [](MissionOptions& o, const std::string& name) { o.edge_cost_model = cost_model_from_string(name); },
+            "How the expected leg times t_ij are computed: 'physical' (straight legs through the field) or 'paper'")
         .def_property(
             "policy", [](const MissionOptions& o) { return to_string(o.policy); },
-            [](MissionOptions& o, const std::string& name) { o.policy = reroute_policy_from_string(name); })
-        .def_readwrite("reserve", &MissionOptions::reserve)
-        .def_readwrite("early_gain", &MissionOptions::early_gain)
-        .def_readwrite("forecast_margin", &MissionOptions::forecast_margin)
-        .def_readwrite("learn_forecast_error", &MissionOptions::learn_forecast_error)
+            [](MissionOptions& o, const std::string& name) { o.policy = reroute_policy_from_string(name); },
+            "The re-routing policy: 'paper' (re-route when a leg ran late), 'reserve' or 'robust' (docs/mission.md)")
+        .def_readwrite("reserve", &MissionOptions::reserve, "reserve policy: seconds kept back from every plan's budget (default 300)")
+        .def_readwrite("early_gain", &MissionOptions::early_gain,
+                       "reserve policy: re-plan when legs came in early by at least this many seconds in total "
+                       "(default 300)")
+        .def_readwrite("forecast_margin", &MissionOptions::forecast_margin,
+                       "reserve policy: expected times are scaled by 1 + forecast_margin (default 0.03)")
+        .def_readwrite("learn_forecast_error", &MissionOptions::learn_forecast_error,
+                       "reserve policy: also scale expected times by the flown / planned time of the legs so far "
+                       "(never below 1; default true)")
         .def_readwrite("bias_prior_sd", &MissionOptions::bias_prior_sd,
                        "robust policy: prior standard deviation of the forecast's bias, the mission's mean "
                        "log(flown / expected) leg time (default 0.05)")
@@ -72,47 +81,56 @@ void bind_mission(py::module_& m) {
         .def_readwrite("robust_slack", &MissionOptions::robust_slack,
                        "robust policy: re-plan to buy nodes when the rest of the route at the learnt mean error leaves "
                        "this many seconds unused (default 60)")
-        .def_readwrite("charge_compute_time", &MissionOptions::charge_compute_time)
+        .def_readwrite("charge_compute_time", &MissionOptions::charge_compute_time,
+                       "Charge the planners' compute time against the battery (default false)")
         .def_readwrite("reroute_tolerance", &MissionOptions::reroute_tolerance,
                        "paper policy: a leg is late when it took more than t_ij plus this many seconds (default 1)");
 
     py::class_<LegRecord>(m, "LegRecord", "One flown leg")
-        .def_readonly("from_node", &LegRecord::from)
-        .def_readonly("to_node", &LegRecord::to)
-        .def_readonly("expected_time", &LegRecord::expected_time)
-        .def_readonly("actual_time", &LegRecord::actual_time)
-        .def_readonly("planned_time", &LegRecord::planned_time)
-        .def_readonly("start_time", &LegRecord::start_time)
-        .def_readonly("compute_time", &LegRecord::compute_time)
-        .def_property_readonly("path_status", [](const LegRecord& l) { return to_string(l.path_status); })
-        .def_property_readonly("path", [](const LegRecord& l) { return to_numpy(l.path); });
+        .def_readonly("from_node", &LegRecord::from, "The node the leg left")
+        .def_readonly("to_node", &LegRecord::to, "The node the leg reached")
+        .def_readonly("expected_time", &LegRecord::expected_time, "The edge's expected time t_ij (s)")
+        .def_readonly("actual_time", &LegRecord::actual_time, "The leg's time as flown (s)")
+        .def_readonly("planned_time", &LegRecord::planned_time, "The local path's time in the planning field (s)")
+        .def_readonly("start_time", &LegRecord::start_time, "The mission time when the leg began (s)")
+        .def_readonly("compute_time", &LegRecord::compute_time, "The local path planner's wall time (s)")
+        .def_property_readonly("path_status", [](const LegRecord& l) { return to_string(l.path_status); },
+                               "The local path's status ('feasible', ...)")
+        .def_property_readonly("path", [](const LegRecord& l) { return to_numpy(l.path); },
+                               "The flown path's samples, (n, 3) in m");
 
     py::class_<RerouteRecord>(m, "RerouteRecord", "One re-route: where, why, old and new route")
-        .def_readonly("at_node", &RerouteRecord::at_node)
-        .def_readonly("reason", &RerouteRecord::reason)
-        .def_readonly("old_route", &RerouteRecord::old_route)
-        .def_readonly("new_route", &RerouteRecord::new_route)
-        .def_readonly("remaining_time", &RerouteRecord::remaining_time)
-        .def_readonly("compute_time", &RerouteRecord::compute_time);
+        .def_readonly("at_node", &RerouteRecord::at_node, "The node the vehicle re-planned at")
+        .def_readonly("reason", &RerouteRecord::reason, "Why it re-planned")
+        .def_readonly("old_route", &RerouteRecord::old_route, "The route it followed, from at_node on")
+        .def_readonly("new_route", &RerouteRecord::new_route, "The new route, from at_node on")
+        .def_readonly("remaining_time", &RerouteRecord::remaining_time, "The budget given to the re-plan (s)")
+        .def_readonly("compute_time", &RerouteRecord::compute_time, "The re-plan's wall time (s)");
 
-    py::class_<MissionReport>(m, "MissionReport")
-        .def_property_readonly("status", [](const MissionReport& r) { return to_string(r.status); })
-        .def_readonly("message", &MissionReport::message)
-        .def_property_readonly("policy", [](const MissionReport& r) { return to_string(r.policy); })
-        .def_readonly("legs", &MissionReport::legs)
-        .def_readonly("reroutes", &MissionReport::reroutes)
-        .def_readonly("visited", &MissionReport::visited)
-        .def_readonly("first_route", &MissionReport::first_route)
-        .def_readonly("battery_time", &MissionReport::battery_time)
-        .def_readonly("route_time", &MissionReport::route_time)
-        .def_readonly("remaining_time", &MissionReport::remaining_time)
-        .def_readonly("route_compute_time", &MissionReport::route_compute_time)
-        .def_readonly("path_compute_time", &MissionReport::path_compute_time)
-        .def_readonly("compute_time", &MissionReport::compute_time)
-        .def_readonly("mission_cost", &MissionReport::mission_cost)
-        .def_readonly("score", &MissionReport::score)
-        .def_readonly("warnings", &MissionReport::warnings)
-        .def_readonly("dropped_edges", &MissionReport::dropped_edges);
+    py::class_<MissionReport>(m, "MissionReport",
+                              "A flown mission: its status, the legs flown, the re-routes, the nodes visited, the "
+                              "battery used and left, the compute times")
+        .def_property_readonly("status", [](const MissionReport& r) { return to_string(r.status); },
+                               "'completed', 'battery_exhausted', 'infeasible_start' or 'in_progress'")
+        .def_readonly("message", &MissionReport::message, "Why the mission ended as it did, when not completed")
+        .def_property_readonly("policy", [](const MissionReport& r) { return to_string(r.policy); },
+                               "The re-routing policy flown")
+        .def_readonly("legs", &MissionReport::legs, "The legs flown (LegRecord), in order")
+        .def_readonly("reroutes", &MissionReport::reroutes, "The re-routes (RerouteRecord), in order")
+        .def_readonly("visited", &MissionReport::visited, "The nodes in the order reached, start first")
+        .def_readonly("first_route", &MissionReport::first_route, "The route planned at the start")
+        .def_readonly("battery_time", &MissionReport::battery_time, "The battery time T_tau (s)")
+        .def_readonly("route_time", &MissionReport::route_time, "The time flown, the legs' sum (s)")
+        .def_readonly("remaining_time", &MissionReport::remaining_time,
+                      "The battery left (s): battery_time - route_time (- compute_time when charged)")
+        .def_readonly("route_compute_time", &MissionReport::route_compute_time, "Route planning wall time, first plan and re-plans (s)")
+        .def_readonly("path_compute_time", &MissionReport::path_compute_time, "Local path planning wall time (s)")
+        .def_readonly("compute_time", &MissionReport::compute_time, "Both planners' wall time (s)")
+        .def_readonly("mission_cost", &MissionReport::mission_cost, "Eq. 8 on the flown time plus the compute time")
+        .def_readonly("score", &MissionReport::score, "The scores of the distinct nodes visited")
+        .def_readonly("warnings", &MissionReport::warnings, "What the operator should know about the plan's inputs")
+        .def_readonly("dropped_edges", &MissionReport::dropped_edges,
+                      "The edge directions that cannot be flown (DroppedEdge), each with its reason");
 
     // One supervisor flies one mission from one thread at a time: its calls release the GIL, so a
     // second thread could otherwise change it mid-call (double free, a wrong mission). Each call

@@ -75,23 +75,39 @@ void bind_optimizer(py::module_& m) {
         .def("__len__", &IterationLog::size)
         .def("__eq__", &IterationLog::operator==);
 
-    py::class_<Result>(m, "OptimizeResult")
-        .def_property_readonly("x", [](const Result& r) { return to_numpy_vector(r.x); })
-        .def_readonly("cost", &Result::cost)
-        .def_readonly("violation", &Result::violation)
-        .def_property_readonly("status", [](const Result& r) { return to_string(r.status); })
-        .def_readonly("evaluations", &Result::evaluations)
-        .def_readonly("iterations", &Result::iterations)
-        .def_readonly("seed", &Result::seed)
-        .def_readonly("wall_time", &Result::wall_time)
-        .def_readonly("solver", &Result::solver)
-        .def_readonly("log", &Result::log)
+    py::class_<Result>(m, "OptimizeResult",
+                       "An optimiser's answer: the best point x, its cost and violation, the status, the "
+                       "evaluations and iterations, the seed, the wall time and the per-iteration log")
+        .def_property_readonly("x", [](const Result& r) { return to_numpy_vector(r.x); }, "The best point")
+        .def_readonly("cost", &Result::cost, "Its cost")
+        .def_readonly("violation", &Result::violation, "Its constraint violation (0: feasible)")
+        .def_property_readonly("status", [](const Result& r) { return to_string(r.status); },
+                               "'converged', 'max_iterations', 'max_evaluations', 'time_limit', 'stopped' or 'failure'")
+        .def_readonly("evaluations", &Result::evaluations, "Objective evaluations")
+        .def_readonly("iterations", &Result::iterations, "Iterations (generations)")
+        .def_readonly("seed", &Result::seed, "The seed used")
+        .def_readonly("wall_time", &Result::wall_time, "Wall time (s)")
+        .def_readonly("solver", &Result::solver, "The solver's name")
+        .def_readonly("log", &Result::log, "The per-iteration log (IterationLog)")
         .def("__repr__", [](const Result& r) {
             return "OptimizeResult(solver='" + r.solver + "', cost=" + std::to_string(r.cost) + ", status='" +
                    to_string(r.status) + "', evaluations=" + std::to_string(r.evaluations) + ")";
         });
 
-    m.def("solver_names", &solver_names, "Every accepted solver name");
+    py::class_<SolverEntry>(m, "SolverEntry", "A solver name, the planners that accept it and what it is.")
+        .def_readonly("name", &SolverEntry::name, "The name to pass as `solver`.")
+        .def_readonly("planners", &SolverEntry::planners,
+                      "The planners that accept it: 'route' (plan_route), 'local_path' (plan_local_path), "
+                      "'minimize'.")
+        .def_readonly("description", &SolverEntry::description, "What the solver is.")
+        .def("__repr__", [](const SolverEntry& e) {
+            std::string planners;
+            for (const auto& p : e.planners) planners += (planners.empty() ? "'" : ", '") + p + "'";
+            return "SolverEntry(name='" + e.name + "', planners=[" + planners + "])";
+        });
+    m.def("solver_registry", &solver_registry, "Every solver, with the planners that accept it.");
+    m.def("solver_names", &solver_names, py::arg("planner") = "",
+          "The solver names a planner accepts ('route', 'local_path', 'minimize'), or every name.");
     m.def("nlopt_algorithms", &nlopt_algorithms);
     m.def("test_function_names", &test_function_names);
 

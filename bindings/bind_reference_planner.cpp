@@ -19,7 +19,9 @@ void bind_reference_planner(py::module_& m) {
                    ", travel_time=" + std::to_string(r.travel_time) + ", points=" + std::to_string(r.points.rows()) + ")";
         });
 
-    py::class_<ReferencePlannerOptions>(m, "ReferencePlannerOptions")
+    py::class_<ReferencePlannerOptions>(m, "ReferencePlannerOptions",
+                                        "The lattice reference planner's grid, stencil, window, start time, sampling, "
+                                        "relaxation sweeps and clearance")
         .def(py::init<>())
         .def_readwrite("grid_cells", &ReferencePlannerOptions::grid_cells)
         .def_readwrite("stencil_radius", &ReferencePlannerOptions::stencil_radius)

@@ -21,31 +21,37 @@ std::vector<int> to_nodes(py::handle obj, const std::string& name) {
 void bind_route_planner(py::module_& m) {
     py::class_<RouteRequest>(m, "RouteRequest", "A planning request: start, target, budget, edge times, re-planning state")
         .def(py::init<>())
-        .def_readwrite("start", &RouteRequest::start)
-        .def_readwrite("target", &RouteRequest::target)
-        .def_readwrite("budget", &RouteRequest::budget)
+        .def_readwrite("start", &RouteRequest::start, "The node the route leaves")
+        .def_readwrite("target", &RouteRequest::target, "The node the route ends at (may be the start)")
+        .def_readwrite("budget", &RouteRequest::budget, "The time the route must fit: T_tau or the remaining time (s)")
         .def_property(
             "edge_times", [](const RouteRequest& r) { return to_numpy(r.edge_times); },
-            [](RouteRequest& r, py::object v) { r.edge_times = to_matrix(v, "edge_times", 2); })
-        .def_readwrite("removed_edges", &RouteRequest::removed_edges)
-        .def_readwrite("collected", &RouteRequest::collected);
+            [](RouteRequest& r, py::object v) { r.edge_times = to_matrix(v, "edge_times", 2); },
+            "(m, 2) expected times t_ij of every edge, each direction (s)")
+        .def_readwrite("removed_edges", &RouteRequest::removed_edges, "Edge indices that may not be used (already flown)")
+        .def_readwrite("collected", &RouteRequest::collected, "Nodes whose scores were already collected");
 
-    py::class_<RoutePlannerOptions>(m, "RoutePlannerOptions")
+    py::class_<RoutePlannerOptions>(m, "RoutePlannerOptions",
+                                    "How a route is planned: the solver, the objective, the optimiser settings, the "
+                                    "local search effort (memetic iterations, rounds, kicks, restarts) and the threads")
         .def(py::init<>())
-        .def_readwrite("solver", &RoutePlannerOptions::solver)
+        .def_readwrite("solver", &RoutePlannerOptions::solver,
+                       "'foa+ls' (default), 'foa' or 'nlopt:<ALGORITHM>' (solver_names('route'))")
         .def_property(
             "objective", [](const RoutePlannerOptions& o) { return to_string(o.objective); },
-            [](RoutePlannerOptions& o, const std::string& name) { o.objective = route_objective_from_string(name); })
-        .def_readwrite("settings", &RoutePlannerOptions::settings)
-        .def_readwrite("memetic_iterations", &RoutePlannerOptions::memetic_iterations)
-        .def_readwrite("local_search_rounds", &RoutePlannerOptions::local_search_rounds)
-        .def_readwrite("kicks", &RoutePlannerOptions::kicks)
-        .def_readwrite("restarts", &RoutePlannerOptions::restarts)
-        .def_readwrite("threads", &RoutePlannerOptions::threads);
+            [](RoutePlannerOptions& o, const std::string& name) { o.objective = route_objective_from_string(name); },
+            "'score' (the most node score), 'score_fill' (then the battery filled) or 'time_fit' (eq. 8)")
+        .def_readwrite("settings", &RoutePlannerOptions::settings, "The optimisers' settings (seed, FOA population, time limit, ...)")
+        .def_readwrite("memetic_iterations", &RoutePlannerOptions::memetic_iterations, "'foa+ls': FOA generations, each decoded route improved")
+        .def_readwrite("local_search_rounds", &RoutePlannerOptions::local_search_rounds, "'foa+ls': local search passes per decoded route")
+        .def_readwrite("kicks", &RoutePlannerOptions::kicks, "'foa+ls': iterated local search kicks, shared by the chains")
+        .def_readwrite("restarts", &RoutePlannerOptions::restarts,
+                       "'foa+ls': further chains, each from the fastest route through a node drawn by the seed")
+        .def_readwrite("threads", &RoutePlannerOptions::threads, "Workers that run the chains, one core each");
 
     py::class_<RouteProgress>(m, "RouteProgress", "The best route so far at a moment of the search")
         .def_readonly("seconds", &RouteProgress::seconds, "since the call began")
-        .def_readonly("score", &RouteProgress::score)
+        .def_readonly("score", &RouteProgress::score, "the route's score")
         .def_readonly("time", &RouteProgress::time, "the route's time T_R (s)")
         .def("__repr__", [](const RouteProgress& p) {
             return "RouteProgress(seconds=" + std::to_string(p.seconds) + ", score=" + std::to_string(p.score) +
@@ -54,20 +60,22 @@ void bind_route_planner(py::module_& m) {
 
     py::class_<Route>(m, "Route", "A planned route: a walk from start to target within the budget")
         .def_property_readonly("status", [](const Route& r) { return to_string(r.status); }, "'feasible' or 'infeasible'")
-        .def_readonly("message", &Route::message)
-        .def_readonly("nodes", &Route::nodes)
-        .def_property_readonly("expected_leg_times", [](const Route& r) { return doubles(r.expected_leg_times); })
-        .def_readonly("time", &Route::time)
-        .def_readonly("score", &Route::score)
-        .def_readonly("budget", &Route::budget)
-        .def_readonly("cost", &Route::cost)
-        .def_readonly("shortest_time", &Route::shortest_time)
-        .def_readonly("solver", &Route::solver)
-        .def_property_readonly("solver_status", [](const Route& r) { return to_string(r.solver_status); })
-        .def_readonly("evaluations", &Route::evaluations)
-        .def_readonly("seed", &Route::seed)
-        .def_readonly("wall_time", &Route::wall_time)
-        .def_readonly("log", &Route::log)
+        .def_readonly("message", &Route::message, "Why no route was found, when infeasible")
+        .def_readonly("nodes", &Route::nodes, "The walk, start first and target last")
+        .def_property_readonly("expected_leg_times", [](const Route& r) { return doubles(r.expected_leg_times); },
+                               "Each step's expected time t_ij (s)")
+        .def_readonly("time", &Route::time, "The route's expected time T_R (s)")
+        .def_readonly("score", &Route::score, "The scores of the distinct nodes on the route")
+        .def_readonly("budget", &Route::budget, "The budget it was planned for (s)")
+        .def_readonly("cost", &Route::cost, "The objective's cost (-score, or eq. 8 for time_fit)")
+        .def_readonly("shortest_time", &Route::shortest_time, "The fastest start -> target time (s)")
+        .def_readonly("solver", &Route::solver, "The solver that planned it")
+        .def_property_readonly("solver_status", [](const Route& r) { return to_string(r.solver_status); },
+                               "The optimiser's status")
+        .def_readonly("evaluations", &Route::evaluations, "Objective evaluations by the optimiser")
+        .def_readonly("seed", &Route::seed, "The seed it was planned with")
+        .def_readonly("wall_time", &Route::wall_time, "The whole call's wall time (s)")
+        .def_readonly("log", &Route::log, "The optimiser's per-iteration log")
         .def_readonly("progress", &Route::progress, "each better route found, in order: the convergence")
         .def("__repr__", [](const Route& r) {
             return "Route(status='" + to_string(r.status) + "', nodes=" + std::to_string(r.nodes.size()) +

@@ -270,7 +270,8 @@ LocalPathOptions::LocalPathOptions() {
 }
 
 void LocalPathOptions::validate() const {
-    make_optimizer(solver, settings);  // checks the name and the settings it uses
+    check_solver(solver, "local_path");
+    make_optimizer(solver, settings);  // checks the settings it uses
     problem.validate();
     if (reference_seed) reference.validate();
     if (!polish.empty()) {

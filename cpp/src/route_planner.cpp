@@ -223,8 +223,8 @@ RoutePlannerOptions::RoutePlannerOptions() {
 }
 
 void RoutePlannerOptions::validate() const {
-    if (solver != "foa+ls") make_optimizer(solver, settings);  // checks the name and the settings it uses
-    else make_optimizer("foa", settings);
+    check_solver(solver, "route");
+    make_optimizer(solver == "foa+ls" ? "foa" : solver, settings);  // checks the settings it uses
     if (local_search_rounds < 0)
         detail::fail_argument("local_search_rounds", local_search_rounds, "must be non-negative");
     if (kicks < 0) detail::fail_argument("kicks", kicks, "must be non-negative");

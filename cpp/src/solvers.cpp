@@ -6,10 +6,32 @@
 
 namespace auvplan {
 
-std::vector<std::string> solver_names() {
-    std::vector<std::string> names{"foa"};
-    for (const auto& a : nlopt_algorithms()) names.push_back("nlopt:" + a);
+std::vector<SolverEntry> solver_registry() {
+    std::vector<SolverEntry> entries{
+        {"foa+ls", {"route"}, "the FOA with local search on its routes, then iterated local search (the route planner's default)"},
+        {"foa", {"route", "local_path", "minimize"}, "the Firefly Optimisation Algorithm (the paper's solver)"}};
+    for (const auto& a : nlopt_algorithms())
+        entries.push_back({"nlopt:" + a, {"route", "local_path", "minimize"}, "NLopt's " + a});
+    return entries;
+}
+
+std::vector<std::string> solver_names(const std::string& planner) {
+    if (!planner.empty() && planner != "route" && planner != "local_path" && planner != "minimize")
+        detail::fail_argument("planner", "'" + planner + "'", "unknown planner; known: route, local_path, minimize");
+    std::vector<std::string> names;
+    for (const auto& e : solver_registry())
+        if (planner.empty() || std::find(e.planners.begin(), e.planners.end(), planner) != e.planners.end())
+            names.push_back(e.name);
     return names;
+}
+
+void check_solver(const std::string& name, const std::string& planner) {
+    const auto known = solver_names(planner);
+    if (std::find(known.begin(), known.end(), name) != known.end()) return;
+    std::string list;
+    for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
+    const std::string who = planner == "route" ? "the route planner" : planner == "local_path" ? "the local path planner" : "minimize";
+    detail::fail_argument("solver", "'" + name + "'", "unknown solver for " + who + "; it accepts: " + list);
 }
 
 std::unique_ptr<Optimizer> make_optimizer(const std::string& name, const SolverSettings& settings) {
@@ -24,9 +46,8 @@ std::unique_ptr<Optimizer> make_optimizer(const std::string& name, const SolverS
             return std::make_unique<NloptOptimizer>(o);
         }
     }
-    std::string list;
-    for (const auto& k : solver_names()) list += (list.empty() ? "" : ", ") + k;
-    detail::fail_argument("solver", "'" + name + "'", "unknown solver; known: " + list);
+    check_solver(name, "minimize");  // throws: the name is none of the optimisers'
+    return nullptr;
 }
 
 }  // namespace auvplan

@@ -54,6 +54,8 @@ from ._core import (
     reference_path,
     route_time_fit_cost,
     solver_names,
+    solver_registry,
+    SolverEntry,
     straight_leg_time,
     test_function_names,
     zermelo_cases,
@@ -64,6 +66,9 @@ from .local_path import plan_local_path
 from .optimize import minimize
 from .route import check_route, plan_route
 from .scenario import Scenario, run_mission
+from . import _repr
+
+_repr.install()
 
 __all__ = [
     "AuvplanError",
@@ -125,6 +130,8 @@ __all__ = [
     "route_time_fit_cost",
     "run_mission",
     "solver_names",
+    "solver_registry",
+    "SolverEntry",
     "straight_leg_time",
     "test_function_names",
     "units",

@@ -8,7 +8,7 @@ import sys
 from pathlib import Path
 from typing import Optional, Sequence
 
-from . import __version__, solver_names
+from . import __version__, solver_registry
 
 
 def _parser() -> argparse.ArgumentParser:
@@ -19,13 +19,16 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--version", action="version", version=f"auvplan {__version__}")
     p.add_argument("--debug", action="store_true", help="show the Python traceback of an error")
     sub = p.add_subparsers(dest="command", metavar="COMMAND")
-    sub.add_parser("solvers", help="list the solver names accepted by every planner", description="List solver names.")
+    sub.add_parser("solvers", help="list the solver names and the planners that accept each",
+                   description="List solver names and the planners (route, local_path, minimize) that accept each.")
     m = sub.add_parser("mission", help="plan and fly one mission; a table of legs and a JSON report",
                        description="Plan and fly one mission (the paper's scenario unless a TOML file is given): "
                                    "print a table of its legs, write report.json and legs.csv (and mission.geojson for geographic "
                                    "data) to --out.")
     m.add_argument("scenario", nargs="?", type=Path, help="a scenario TOML file (default: Scenario.paper(--seed))")
-    m.add_argument("--seed", type=int, default=0, help="the scenario seed for the paper's set-up and the planners' seed")
+    m.add_argument("--seed", type=int, default=None,
+                   help="the scenario's seed (its random layout, vortices and forecast error) and the planners' seed, "
+                        "with or without a TOML file (default: the file's seed, or 0)")
     m.add_argument("--out", type=Path, help="folder for report.json, legs.csv and mission.geojson (created; existing files are not "
                    "overwritten)")
     m.add_argument("--force", action="store_true", help="overwrite existing files in --out")
@@ -93,7 +96,7 @@ def _mission(args: argparse.Namespace) -> int:
     from .report import legs_table, report_to_dict
     from .scenario import Scenario, run_mission
 
-    if args.seed < 0:
+    if args.seed is not None and args.seed < 0:
         print(f"auvplan mission: --seed {args.seed}: must be non-negative", file=sys.stderr)
         return 2
     target = None
@@ -106,9 +109,13 @@ def _mission(args: argparse.Namespace) -> int:
         if existing and not args.force:
             print(f"auvplan mission: {existing[0]} exists; choose another --out or pass --force", file=sys.stderr)
             return 2
+    # --seed means one thing in both paths: the scenario's seed, which also seeds the planners (so
+    # `--seed 3` and a file saved from Scenario.paper(3) fly the same mission).
     scenario = (Scenario.load(args.scenario, allow_outside=args.allow_outside) if args.scenario is not None
-                else Scenario.paper(args.seed))
-    report = run_mission(scenario, seed=args.seed)
+                else Scenario.paper(args.seed or 0))
+    if args.seed is not None:
+        scenario.seed = args.seed
+    report = run_mission(scenario, seed=scenario.seed)
     frame = scenario.frame()
     graph = scenario.graph() if frame is not None and target is not None else None
     print(legs_table(report))
@@ -169,8 +176,11 @@ def _one_line(e: BaseException) -> str:
 
 def _run(args: argparse.Namespace, parser: argparse.ArgumentParser) -> int:
     if args.command == "solvers":
-        for name in solver_names():
-            print(name)
+        entries = solver_registry()
+        width = max(len(e.name) for e in entries)
+        print(f"{'solver':<{width}}  planners that accept it")
+        for e in entries:
+            print(f"{e.name:<{width}}  {', '.join(e.planners)}")
         return 0
     if args.command == "mission":
         return _mission(args)

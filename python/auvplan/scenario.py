@@ -38,6 +38,14 @@ def _toml_string(text: str) -> str:
     return '"' + "".join(out) + '"'
 
 
+def _toml_value(value: Any) -> str:
+    if isinstance(value, str):
+        return _toml_string(value)
+    if isinstance(value, bool):
+        return "true" if value else "false"
+    return repr(value)
+
+
 _MISSION_DEFAULTS = _core.MissionOptions()
 #: The scenario keys that set MissionOptions fields of the same name.
 POLICY_SETTINGS = ("reserve", "early_gain", "forecast_margin", "learn_forecast_error", "bias_prior_sd",
@@ -46,7 +54,8 @@ POLICY_SETTINGS = ("reserve", "early_gain", "forecast_margin", "learn_forecast_e
 
 @dataclasses.dataclass
 class Scenario:
-    """A mission set-up; every field is a plain number or string so that it round-trips through TOML."""
+    """A mission set-up; every field is a plain number or string (planners: a table of them) so that it
+    round-trips through TOML."""
 
     n_nodes: int = 40
     extent_x: float = 10000.0
@@ -114,13 +123,21 @@ class Scenario:
     bathymetry: str = ""
     min_altitude: float = 0.0
     max_depth: float = 0.0
+    #: The planners' options, named as run_mission takes them (route_objective, route_kicks,
+    #: route_time_limit, path_solver, path_iterations, ...; see run_mission): the TOML table
+    #: [planners]. run_mission's own options override them.
+    planners: dict = dataclasses.field(default_factory=dict)
 
     @staticmethod
     def paper(seed: int = 0) -> "Scenario":
+        """The paper's set-up with this seed: a seeded 40-node operating graph in 10 km x 10 km x 100 m,
+        11 seeded Lamb vortices, the paper's vehicle, a 7 200 s battery, the start nearest the
+        south-west corner and the target nearest the north-east one."""
         return Scenario(seed=_options.seed_value(seed))
 
     # -- validation and construction -------------------------------------------------------------
     def validate(self) -> None:
+        """Raise ValueError naming the first setting that is out of range (and its value)."""
         for name in ("n_nodes", "k_nearest", "n_vortices", "grid", "seed"):
             value = getattr(self, name)
             if isinstance(value, bool) or not isinstance(value, int):
@@ -172,6 +189,14 @@ class Scenario:
             self._origin()
         if (self.start or self.target) and not self.waypoints:
             raise ValueError("start / target name waypoints: set waypoints too")
+        if not isinstance(self.planners, dict):
+            raise ValueError(f"planners = {_options.shown(self.planners)}: must be a table of run_mission options")
+        for name, value in self.planners.items():
+            if name == "policy" or name in POLICY_SETTINGS:
+                raise ValueError(f"planners.{name}: a policy setting; set it in [scenario]")
+            if isinstance(value, (list, dict)) or not isinstance(value, (str, bool, int, float)):
+                raise ValueError(f"planners.{name} = {_options.shown(value)}: must be a number, a string or true/false")
+        mission_options(self, 0, self.planners, "the scenario's [planners]", planners_only=True)  # names, values
         if self.currents and self.forecast_error:
             raise ValueError(f"forecast_error = {self.forecast_error}: the forecast-error model perturbs the "
                              "synthetic vortices; with a currents file the forecast is the data (set it to 0)")
@@ -296,11 +321,14 @@ class Scenario:
         return window
 
     def vehicle(self) -> "_core.Vehicle":
+        """The vehicle: the paper's kinematic limits at this scenario's speed (speed_knots)."""
         p = _core.Vehicle.paper()
         return _core.Vehicle(speed=self.speed_knots * 1852.0 / 3600.0, surge_max=p.surge_max, sway_max=p.sway_max,
                              pitch_max=p.pitch_max, yaw_rate_max=p.yaw_rate_max, crab_angle_max=p.crab_angle_max)
 
     def graph(self) -> "_core.OperatingGraph":
+        """The operating graph: the scenario's waypoints (file or table) joined to their k_nearest,
+        or a seeded random graph of n_nodes."""
         self.validate()
         if self.waypoints:
             return self._waypoints().graph
@@ -392,15 +420,13 @@ class Scenario:
 
     # -- TOML ------------------------------------------------------------------------------------
     def to_toml(self) -> str:
+        """The scenario as TOML text (every setting, under [scenario]); from_toml reads it back."""
         lines = ["# auvplan scenario", "[scenario]"]
         for f in dataclasses.fields(self):
-            value = getattr(self, f.name)
-            if isinstance(value, str):
-                lines.append(f"{f.name} = {_toml_string(value)}")
-            elif isinstance(value, bool):
-                lines.append(f"{f.name} = {'true' if value else 'false'}")
-            else:
-                lines.append(f"{f.name} = {value!r}")
+            if f.name != "planners":
+                lines.append(f"{f.name} = {_toml_value(getattr(self, f.name))}")
+        if self.planners:
+            lines += ["", "[planners]"] + [f"{k} = {_toml_value(v)}" for k, v in self.planners.items()]
         return "\n".join(lines) + "\n"
 
     def save(self, path: Union[str, Path]) -> None:
@@ -411,6 +437,8 @@ class Scenario:
 
     @staticmethod
     def from_toml(text: str) -> "Scenario":
+        """The scenario in TOML text; an unknown key or a value of the wrong type is a ValueError
+        naming it."""
         try:
             data = tomllib.loads(text)
         except tomllib.TOMLDecodeError as e:
@@ -420,7 +448,13 @@ class Scenario:
         table = data.get("scenario")
         if not isinstance(table, dict):
             raise ValueError("scenario: the file needs a [scenario] table")
-        known = {f.name: f for f in dataclasses.fields(Scenario)}
+        for name in data:
+            if name not in ("scenario", "planners"):
+                raise ValueError(f"scenario: unknown table [{name}]; known: [scenario], [planners]")
+        planners = data.get("planners", {})
+        if not isinstance(planners, dict):
+            raise ValueError("planners: must be a table ([planners]) of run_mission options")
+        known = {f.name: f for f in dataclasses.fields(Scenario) if f.name != "planners"}
         for name in table:
             if name not in known:
                 raise ValueError(f"scenario.{name}: unknown setting; known: {', '.join(known)}")
@@ -433,6 +467,7 @@ class Scenario:
                 kind = {int: "an integer", float: "a number", str: "a string", bool: "true or false"}[type(default)]
                 raise ValueError(f"scenario.{name} = {_options.shown(value)}: must be {kind}")
             setattr(s, name, value)
+        s.planners = dict(planners)
         s.validate()
         return s
 
@@ -453,18 +488,11 @@ class Scenario:
         return s
 
 
-def run_mission(scenario: Scenario, seed: int = 0, **options: Any) -> "_core.MissionReport":
-    """Fly the scenario's mission: plan in the forecast field, fly through the truth.
-
-    seed: the planners' seed (and the forecast error's). options: policy ("paper" | "reserve" |
-    "robust"), reserve, early_gain, forecast_margin, learn_forecast_error (reserve), bias_prior_sd,
-    leg_error_sd, robust_sigmas, robust_slack (robust), reroute_tolerance (paper),
-    charge_compute_time, and the planners' options prefixed route_ or path_
-    (route_objective "score_fill" (default) | "score" | "time_fit", route_solver, route_kicks,
-    path_solver, path_iterations, ...).
-    """
-    seed = _options.seed_value(seed)
-    scenario.validate()
+def mission_options(scenario: Scenario, seed: int, options: dict, context: str,
+                    planners_only: bool = False) -> "_core.MissionOptions":
+    """The supervisor's options: the scenario's policy and policy settings, then `options` (named
+    as run_mission takes them, or only the planners' when planners_only; an unknown name or a bad
+    value is a ValueError naming `context`)."""
     o = _core.MissionOptions()
     o.policy = scenario.policy
     for name in POLICY_SETTINGS:
@@ -475,9 +503,28 @@ def run_mission(scenario: Scenario, seed: int = 0, **options: Any) -> "_core.Mis
     targets.update(_options.fields(o.path.settings.foa, "path_", exclude=("seed", "initial_population", "callback")))
     targets.update(_options.fields(o.path, "path_", exclude=("settings", "problem", "reference",
                                                              "initial_path")))
-    _options.apply(options, targets, "run_mission")
+    if planners_only:
+        targets = {k: v for k, v in targets.items() if k != "policy" and k not in POLICY_SETTINGS}
+    _options.apply(options, targets, context)
     o.route.settings.foa.seed = o.route.settings.nlopt.seed = seed
     o.path.settings.foa.seed = o.path.settings.nlopt.seed = seed
+    return o
+
+
+def run_mission(scenario: Scenario, seed: int = 0, **options: Any) -> "_core.MissionReport":
+    """Fly the scenario's mission: plan in the forecast field, fly through the truth.
+
+    seed: the planners' seed (and the forecast error's). options: policy ("paper" | "reserve" |
+    "robust"), reserve, early_gain, forecast_margin, learn_forecast_error (reserve), bias_prior_sd,
+    leg_error_sd, robust_sigmas, robust_slack (robust), reroute_tolerance (paper),
+    charge_compute_time, and the planners' options prefixed route_ or path_
+    (route_objective "score_fill" (default) | "score" | "time_fit", route_solver, route_kicks,
+    path_solver, path_iterations, ...). The scenario's [planners] table sets these options too;
+    the ones given here override it.
+    """
+    seed = _options.seed_value(seed)
+    scenario.validate()
+    o = mission_options(scenario, seed, {**scenario.planners, **options}, "run_mission")
     graph = scenario.graph()
     start, target = scenario.endpoints(graph)
     truth = scenario.truth_field()

@@ -1,5 +1,6 @@
 // Conformance suite: every solver respects bounds, honours its budget, reaches known optima, and
 // gives the same answer for the same seed (also with two runs at once in two threads).
+#include <auvplan/route_planner.hpp>
 #include <auvplan/solvers.hpp>
 #include <auvplan/test_functions.hpp>
 #include <gtest/gtest.h>
@@ -48,7 +49,7 @@ TestFunction shifted(const std::string& name, int d, double lo, double hi) {
 /// Every registered local (LN_) NLopt algorithm.
 std::vector<std::string> local_solvers() {
     std::vector<std::string> names;
-    for (const auto& n : solver_names())
+    for (const auto& n : solver_names("minimize"))
         if (n.rfind("nlopt:LN_", 0) == 0) names.push_back(n);
     return names;
 }
@@ -110,7 +111,7 @@ TEST_P(EverySolver, ReachesSphereOptimum) {
 }
 
 // Every registered name, so that a solver added to the registry joins the suite.
-INSTANTIATE_TEST_SUITE_P(Registry, EverySolver, ::testing::ValuesIn(solver_names()),
+INSTANTIATE_TEST_SUITE_P(Registry, EverySolver, ::testing::ValuesIn(solver_names("minimize")),
                          [](const auto& info) { return info.param.substr(info.param.find(':') + 1); });
 
 TEST(Optimizers, GlobalSolversReachRastrigin10DOptimum) {
@@ -202,9 +203,30 @@ TEST(Optimizers, UnknownSolverListsKnownOnes) {
         EXPECT_NE(m.find("nlopt:LN_BOBYQA"), std::string::npos);
     }
     EXPECT_THROW(make_optimizer("pso"), std::invalid_argument);
-    const auto names = solver_names();
+    const auto names = solver_names("minimize");
     EXPECT_EQ(names.front(), "foa");
     EXPECT_NE(std::find(names.begin(), names.end(), "nlopt:GN_CRS2_LM"), names.end());
+}
+
+TEST(Optimizers, TheRegistryNamesThePlannersThatAcceptEachSolver) {
+    const auto route = solver_names("route");
+    EXPECT_EQ(route.front(), "foa+ls");  // the route planner's default leads its list
+    EXPECT_EQ(route.size(), solver_names("minimize").size() + 1);
+    const auto local = solver_names("local_path");
+    EXPECT_EQ(std::find(local.begin(), local.end(), "foa+ls"), local.end());
+    EXPECT_EQ(solver_names().size(), solver_registry().size());
+    for (const auto& e : solver_registry()) EXPECT_FALSE(e.planners.empty() || e.description.empty()) << e.name;
+    EXPECT_THROW(solver_names("fleet"), std::invalid_argument);
+    try {
+        RoutePlannerOptions o;
+        o.solver = "magic";
+        const RoutePlanner planner(o);  // checks its options
+        FAIL() << "an unknown route solver was accepted";
+    } catch (const std::invalid_argument& e) {
+        const std::string m = e.what();
+        EXPECT_NE(m.find("solver = 'magic'"), std::string::npos) << m;
+        EXPECT_NE(m.find("foa+ls"), std::string::npos) << m;
+    }
 }
 
 TEST(TestFunctions, KnownValues) {

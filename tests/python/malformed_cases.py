@@ -196,6 +196,12 @@ CASES = [
     ("M74", "a policy switch that is not true or false",
      lambda t: _toml(t, "[scenario]\nlearn_forecast_error = 1\n"),
      r"scenario.learn_forecast_error = 1: must be true or false"),
+    ("M75", "a planner option the scenario's [planners] table does not know",
+     lambda t: _toml(t, "[scenario]\n[planners]\nroute_kiks = 3\n"),
+     r"route_kiks = 3: not an option of the scenario's \[planners\]"),
+    ("M76", "a table a scenario does not have (a typo of [planners])",
+     lambda t: _toml(t, "[scenario]\n[planner]\nroute_kicks = 3\n"),
+     r"scenario: unknown table \[planner\]; known: \[scenario\], \[planners\]"),
 ]
 
 

@@ -17,7 +17,11 @@ def test_version_and_help():
     r = run("--help")
     assert r.returncode == 0 and "usage: auvplan" in r.stdout
     r = run("solvers")
-    assert r.returncode == 0 and r.stdout.splitlines()[0] == "foa"
+    lines = r.stdout.splitlines()
+    assert r.returncode == 0 and lines[0].split() == ["solver", "planners", "that", "accept", "it"]
+    assert lines[1].split() == ["foa+ls", "route"]  # the route planner's default, which only it takes
+    assert lines[2].split() == ["foa", "route,", "local_path,", "minimize"]
+    assert len(lines) == 1 + len(ap.solver_registry())
     assert run("frobnicate").returncode == 2
 
 
@@ -96,6 +100,32 @@ def test_mission_command(tmp_path):
     bad = run("mission", str(tmp_path / "missing.toml"))
     assert bad.returncode == 2 and "no such file" in bad.stderr
     assert run("mission", "--help").returncode == 0
+
+
+def test_seed_means_the_same_with_and_without_a_scenario_file(tmp_path):
+    import json
+
+    saved = tmp_path / "paper3.toml"
+    ap.Scenario.paper(3).save(saved)
+    runs = {"flag": ["--seed", "3"], "file": [str(saved)], "file and flag": [str(saved), "--seed", "3"]}
+    reports = {}
+    for name, args in runs.items():
+        r = run("mission", *args, "--out", str(tmp_path / name.replace(" ", "_")))
+        assert r.returncode == 0, r.stderr
+        reports[name] = json.loads((tmp_path / name.replace(" ", "_") / "report.json").read_text())
+    assert reports["flag"]["visited"] == reports["file"]["visited"] == reports["file and flag"]["visited"]
+    assert reports["flag"]["route_time"] == reports["file"]["route_time"]
+    other = run("mission", str(saved), "--seed", "4", "--out", str(tmp_path / "four"))
+    assert other.returncode == 0, other.stderr
+    assert json.loads((tmp_path / "four" / "report.json").read_text())["visited"] != reports["file"]["visited"]
+
+
+def test_an_out_that_is_a_file_is_refused_before_the_mission_flies(tmp_path):
+    taken = tmp_path / "taken"
+    taken.write_text("mine")
+    r = run("mission", "--out", str(taken))
+    assert r.returncode == 2 and "is a file" in r.stderr and r.stdout == ""  # no leg table: nothing flown
+    assert taken.read_text() == "mine"
 
 
 def test_reproduce_command(tmp_path):

@@ -150,3 +150,14 @@ def test_nan_is_land_and_depth_levels_interpolate():
 def test_bad_field_input_names_the_argument(make, name):
     with pytest.raises(ValueError, match=name):
         make()
+
+
+def test_a_single_point_gives_one_velocity():
+    field = ap.LambVortexField.random(3, extent=(10_000, 10_000), seed=7)
+    many = field.velocity(np.array([[1200.0, 3400.0], [5000.0, 5000.0]]))
+    one = field.velocity([1200.0, 3400.0])
+    assert one.shape == (2,) and np.array_equal(one, many[0])
+    assert field.velocity((1200.0, 3400.0, 20.0), t=5.0).shape == (2,)
+    assert np.array_equal(field.sample([1200.0, 3400.0]), field.sample([[1200.0, 3400.0]])[0])
+    with pytest.raises(ValueError, match="points"):
+        field.velocity([1.0, 2.0, 3.0, 4.0])

@@ -128,6 +128,17 @@ def test_bad_minimize_input_names_the_argument(kwargs, name):
 
 
 def test_solver_names():
-    names = ap.solver_names()
+    names = ap.solver_names("minimize")
     assert names[0] == "foa" and "nlopt:GN_CRS2_LM" in names and "nlopt:LN_BOBYQA" in names
+    assert ap.solver_names("route") == ["foa+ls"] + names
+    assert ap.solver_names() == [e.name for e in ap.solver_registry()]
+    assert "planners=['route']" in repr(ap.solver_registry()[0])
+    with pytest.raises(ValueError, match="planner = 'fleet'"):
+        ap.solver_names("fleet")
+
+
+def test_an_unknown_route_solver_is_refused_with_the_route_planners_names():
+    graph = ap.OperatingGraph(np.zeros((2, 3)), np.array([[0, 1]]))
+    with pytest.raises(ValueError, match=r"solver = 'magic'.*foa\+ls"):
+        ap.plan_route(graph, 0, 1, 10.0, edge_times=np.ones((1, 2)), solver="magic")
     assert set(ap.test_function_names()) == {"sphere", "rastrigin", "rosenbrock", "ackley"}

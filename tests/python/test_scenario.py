@@ -119,6 +119,34 @@ def test_policy_settings_are_scenario_keys(tmp_path):
         ap.run_mission(s, robust_sigmas=-2.0, **QUICK)
 
 
+def test_planner_options_are_a_scenario_table(tmp_path):
+    s = ap.Scenario.paper(2)
+    s.planners = {"route_objective": "score", "route_kicks": 100, "path_iterations": 15,
+                  "path_polish_evaluations": 100}
+    path = tmp_path / "planners.toml"
+    s.save(path)
+    text = path.read_text()
+    assert "\n[planners]\n" in text and 'route_objective = "score"' in text and "route_kicks = 100" in text
+    back = ap.Scenario.load(path)
+    assert back == s
+    from_table = ap.run_mission(back, seed=2)
+    from_call = ap.run_mission(ap.Scenario.paper(2), seed=2, **s.planners)
+    assert from_table.visited == from_call.visited and from_table.route_time == from_call.route_time
+    overridden = ap.run_mission(back, seed=2, route_objective="score_fill")  # the call's options win
+    assert overridden.route_time == ap.run_mission(ap.Scenario.paper(2), seed=2,
+                                                   **{**s.planners, "route_objective": "score_fill"}).route_time
+    for text, match in [("[scenario]\n[planners]\nroute_kiks = 3\n", "route_kiks.*not an option of the scenario"),
+                        ("[scenario]\n[planners]\nroute_kicks = -3\n", "route_kicks = -3"),
+                        ("[scenario]\n[planners]\npath_solver = 3\n", "path_solver"),
+                        ("[scenario]\n[planners]\nroute_kicks = [1, 2]\n", "planners.route_kicks"),
+                        ("[scenario]\n[planners]\npolicy = 'robust'\n", r"planners.policy: a policy setting"),
+                        ("[scenario]\n[planner]\nroute_kicks = 3\n", r"unknown table \[planner\]"),
+                        ("[scenario]\nplanners = 3\n", "planners: unknown setting"),
+                        ("planners = 3\n[scenario]\n", "planners: must be a table")]:
+        with pytest.raises(ValueError, match=match):
+            ap.Scenario.from_toml(text)
+
+
 def test_robust_policy_over_seeded_missions():
     # A statistical test on fixed seeds (not a timing test): 24 missions with a forecast error of
     # 0.2, each policy on the same missions. The robust policy exhausts no battery and still uses

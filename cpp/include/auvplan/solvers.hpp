@@ -1,5 +1,6 @@
 #pragma once
-// Solvers by stable name: "foa", "nlopt:<ALGORITHM>". The list only grows.
+// Solvers by stable name: "foa+ls" (route planner only), "foa", "nlopt:<ALGORITHM>". The list
+// only grows.
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -23,7 +24,23 @@ struct SolverSettings {
 /// name throws std::invalid_argument listing the known names.
 std::unique_ptr<Optimizer> make_optimizer(const std::string& name, const SolverSettings& settings = {});
 
-/// Every accepted solver name.
-std::vector<std::string> solver_names();
+/// A solver name, the planners that accept it ("route", "local_path", "minimize") and what it is.
+struct SolverEntry {
+    std::string name;
+    std::vector<std::string> planners;
+    std::string description;
+};
+
+/// Every solver by name, with the planners that accept it: the one list the planners check names
+/// against and the CLI prints.
+std::vector<SolverEntry> solver_registry();
+
+/// The solver names a planner accepts ("route", "local_path", "minimize"), or every name for "".
+/// An unknown planner throws std::invalid_argument.
+std::vector<std::string> solver_names(const std::string& planner = "");
+
+/// Throws std::invalid_argument naming the parameter "solver", its value and the names the
+/// planner accepts, unless it accepts the name.
+void check_solver(const std::string& name, const std::string& planner);
 
 }  // namespace auvplan
