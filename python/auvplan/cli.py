@@ -118,15 +118,17 @@ def _mission(args: argparse.Namespace) -> int:
     report = run_mission(scenario, seed=scenario.seed)
     frame = scenario.frame()
     graph = scenario.graph() if frame is not None and target is not None else None
-    print(legs_table(report))
-    data = report_to_dict(report)
+    names = scenario.node_names()  # waypoints by name wherever a node is shown
+    print(legs_table(report, names))
+    data = report_to_dict(report, names=names)
     if target is not None:
         args.out.mkdir(parents=True, exist_ok=True)
         write_atomic(target, json.dumps(data, indent=2) + "\n")
-        export.legs_to_csv(report, path=args.out / "legs.csv", overwrite=True)
+        export.legs_to_csv(report, names=names, path=args.out / "legs.csv", overwrite=True)
         written = [target, args.out / "legs.csv"]
         if frame is not None:  # geographic data: the mission for GIS tools too
-            export.report_to_geojson(graph, report, frame, path=args.out / "mission.geojson", overwrite=True)
+            export.report_to_geojson(graph, report, frame, names=names, path=args.out / "mission.geojson",
+                                     overwrite=True)
             written.append(args.out / "mission.geojson")
         print("written: " + ", ".join(map(str, written)))
     else:

@@ -1,7 +1,9 @@
 """The paper's experiment: seeded missions of Scenario.paper, their summary, table and figures.
 
 ``reproduce(out, missions=25, seed=0)`` flies mission k on ``Scenario.paper(seed + k)`` with planner seed
-``seed + k`` and writes, into ``out``: summary.json, missions.csv, report.md and the figures
+``seed + k`` and writes, into ``out``: summary.json, missions.csv (one row per mission, units in the
+headers), visits.csv (one row per node visited), reports.json, report.md (the tables, each figure
+with its caption, the files listed) and the figures
 fig2_paths.png (legs over the current), fig3_convergence.png (one leg's search), fig4_compute.png
 (route and path planning times per mission), fig5_leg_times.png (t_ij against T_℘), fig6_reroutes.png
 (one mission's first and re-planned routes) and fig7_mission_time.png (mission time against the battery).
@@ -26,8 +28,32 @@ from .local_path import plan_local_path
 from .report import report_to_dict
 from .scenario import Scenario, run_mission
 
+#: A mission's row in summary.json (reproduce and batch).
 SUMMARY_KEYS = ["seed", "visited", "reroutes", "route_time", "battery_time", "remaining_time", "route_compute_time",
                 "path_compute_time", "status"]
+#: missions.csv: one row per mission, units in the headers (visits.csv lists the nodes visited).
+MISSION_COLUMNS = [("seed", "seed"), ("status", "status"), ("nodes_visited", None), ("reroutes", "reroutes"),
+                   ("route_time_s", "route_time"), ("battery_time_s", "battery_time"),
+                   ("remaining_time_s", "remaining_time"), ("route_compute_time_s", "route_compute_time"),
+                   ("path_compute_time_s", "path_compute_time")]
+#: What each figure of reproduce shows, for report.md.
+CAPTIONS = {
+    "fig2_paths.png": "Fig. 2: the first mission's flown legs over the true current field.",
+    "fig3_convergence.png": "Fig. 3: the local path planner's search on the first mission's first leg: best cost "
+                            "per iteration and the constraint violations.",
+    "fig4_compute.png": "Fig. 4: route and path planning time of each mission.",
+    "fig5_leg_times.png": "Fig. 5: every leg of every mission, flown time against its expected time t_ij "
+                          "(on the dashed line a leg took what the route planner expected).",
+    "fig6_reroutes.png": "Fig. 6: the first route and the re-planned routes of the mission that re-routed most.",
+    "fig7_mission_time.png": "Fig. 7: each mission's time T_R against the battery T_tau.",
+}
+FILES = {
+    "summary.json": "the missions and their means",
+    "missions.csv": "one row per mission (seed, status, nodes visited, re-routes, times in s)",
+    "visits.csv": "one row per node visited (seed, order, node, name)",
+    "reports.json": "every mission's whole report (legs, re-routes)",
+    "report.md": "this report",
+}
 
 
 def _progress(iterable, total: int, show: bool):
@@ -151,11 +177,19 @@ def reproduce(out: Path, missions: int = 25, seed: int = 0, progress: bool = Tru
     data = summary(results, seed)
     write_atomic(out / "summary.json", json.dumps(data, indent=2) + "\n")
     table = io.StringIO()
-    w = csv.writer(table)
-    w.writerow(SUMMARY_KEYS)
+    w = csv.writer(table, lineterminator="\n")
+    w.writerow([header for header, _ in MISSION_COLUMNS])
     for row in data["missions"]:
-        w.writerow([" ".join(map(str, row[key])) if key == "visited" else row[key] for key in SUMMARY_KEYS])
+        w.writerow([len(set(row["visited"])) if key is None else row[key] for _, key in MISSION_COLUMNS])
     write_atomic(out / "missions.csv", table.getvalue())
+    visits = io.StringIO()
+    w = csv.writer(visits, lineterminator="\n")
+    w.writerow(["seed", "order", "node", "name"])
+    for (scenario, _), row in zip(results, data["missions"]):
+        names = scenario.node_names()
+        for order, node in enumerate(row["visited"]):
+            w.writerow([row["seed"], order, node, names[node]])
+    write_atomic(out / "visits.csv", visits.getvalue())
     write_atomic(out / "reports.json", json.dumps([report_to_dict(r) for _, r in results]) + "\n")
     names = _figures(results, out) if figures else []
     rows = data["missions"]
@@ -179,7 +213,10 @@ def reproduce(out: Path, missions: int = 25, seed: int = 0, progress: bool = Tru
     ]
     lines += [f"| {r['seed']} | {r['status']} | {len(set(r['visited']))} | {r['reroutes']} | {r['route_time']:.0f} | "
               f"{r['remaining_time']:.0f} |" for r in rows]
-    lines += [""] + [f"![{n}]({n})" for n in names] + [""]
+    for n in names:
+        lines += ["", f"![{CAPTIONS[n].split(':')[0]}]({n})", "", f"*{CAPTIONS[n]}*"]
+    lines += ["", "## Files", ""] + [f"- `{f}`: {what}" for f, what in FILES.items()]
+    lines += [f"- `{n}`: {CAPTIONS[n].split(': ', 1)[1]}" for n in names] + [""]
     write_atomic(out / "report.md", "\n".join(lines))
     return data
 

@@ -3,7 +3,9 @@ mission was planned in), and as CSV and JSON for analysis.
 
 GeoJSON positions are [longitude, latitude, elevation] with elevation = -depth (RFC 7946: WGS84,
 metres up). Every function returns the data and, given ``path``, also writes it (a file that exists
-is replaced only with ``overwrite=True``).
+is replaced only with ``overwrite=True``). ``names`` (one per graph node, e.g. a scenario's
+``node_names()``) puts each node's name beside its number; CSV headers carry their units
+(``actual_time_s``, ``x_m``, ``lon_deg``); legs are numbered from 1.
 """
 
 from __future__ import annotations
@@ -19,7 +21,7 @@ import numpy as np
 from . import _core
 from ._files import write_atomic
 from .frame import LocalFrame
-from .report import _number, report_to_dict
+from .report import _number, check_names, node_name, report_to_dict
 
 PathLike = Union[str, Path]
 
@@ -60,11 +62,13 @@ def _route_nodes(route: Any) -> List[int]:
 
 
 def route_to_geojson(graph: "_core.OperatingGraph", route: Any, frame: LocalFrame, *,
-                     path: Optional[PathLike] = None, overwrite: bool = False) -> Dict[str, Any]:
+                     names: Optional[Sequence[str]] = None, path: Optional[PathLike] = None,
+                     overwrite: bool = False) -> Dict[str, Any]:
     """A route (a Route or a node list) as a FeatureCollection: the route as a LineString through its
     nodes (properties: nodes, time, score, status when a Route), and each stop as a Point (node,
-    order)."""
+    name, order)."""
     frame = _need_frame(frame)
+    names = check_names(names, graph.n_nodes)
     nodes = _nodes(graph, _route_nodes(route))
     coords = _positions(frame, graph.positions[nodes]) if nodes else []
     props: Dict[str, Any] = {"kind": "route", "nodes": nodes}
@@ -73,23 +77,29 @@ def route_to_geojson(graph: "_core.OperatingGraph", route: Any, frame: LocalFram
             props[name] = getattr(route, name)
     features = [{"type": "Feature", "geometry": {"type": "LineString", "coordinates": coords}, "properties": props}]
     features += [{"type": "Feature", "geometry": {"type": "Point", "coordinates": c},
-                  "properties": {"kind": "stop", "node": v, "order": k}} for k, (v, c) in enumerate(zip(nodes, coords))]
+                  "properties": {"kind": "stop", "node": v, "name": node_name(names, v), "order": k}}
+                 for k, (v, c) in enumerate(zip(nodes, coords))]
     data = {"type": "FeatureCollection", "features": features}
     _write(json.dumps(data), path, overwrite)
     return data
 
 
 def report_to_geojson(graph: "_core.OperatingGraph", report: "_core.MissionReport", frame: LocalFrame, *,
-                      path: Optional[PathLike] = None, overwrite: bool = False) -> Dict[str, Any]:
-    """A mission as a FeatureCollection: each flown leg's path (kind "leg": from, to, expected,
-    actual, planned and start times, path status), the first route and every re-planned route
-    (kind "planned_route", with the re-route's reason), and the visited nodes in order (kind
-    "visit"). Properties of the mission (status, policy, times) sit on the collection."""
+                      names: Optional[Sequence[str]] = None, path: Optional[PathLike] = None,
+                      overwrite: bool = False) -> Dict[str, Any]:
+    """A mission as a FeatureCollection: each flown leg's path (kind "leg": its number from 1, from,
+    to and their names, expected, actual, planned and start times, path status), the first route
+    and every re-planned route (kind "planned_route", with the re-route's reason), and the visited
+    nodes in order (kind "visit", with their names). Properties of the mission (status, policy,
+    times) sit on the collection."""
     frame = _need_frame(frame)
+    names = check_names(names, graph.n_nodes)
     features: List[Dict[str, Any]] = []
-    for k, leg in enumerate(report.legs):
+    for k, leg in enumerate(report.legs, 1):
         features.append({"type": "Feature", "geometry": {"type": "LineString", "coordinates": _positions(frame, leg.path)},
-                         "properties": {"kind": "leg", "index": k, "from": leg.from_node, "to": leg.to_node,
+                         "properties": {"kind": "leg", "leg": k, "from": leg.from_node, "to": leg.to_node,
+                                        "from_name": node_name(names, leg.from_node),
+                                        "to_name": node_name(names, leg.to_node),
                                         "expected_time": _number(leg.expected_time),
                                         "actual_time": _number(leg.actual_time),
                                         "planned_time": _number(leg.planned_time), "start_time": leg.start_time,
@@ -100,43 +110,50 @@ def report_to_geojson(graph: "_core.OperatingGraph", report: "_core.MissionRepor
         features.append({"type": "Feature",
                          "geometry": {"type": "LineString", "coordinates": _positions(frame, graph.positions[nodes])
                                       if nodes else []},
-                         "properties": {"kind": "planned_route", "index": k, "nodes": nodes, "reason": why}})
+                         "properties": {"kind": "planned_route", "index": k, "nodes": nodes,
+                                        "names": [node_name(names, v) for v in nodes], "reason": why}})
     visited = _nodes(graph, list(report.visited))
     for k, (v, c) in enumerate(zip(visited, _positions(frame, graph.positions[visited]))):
         features.append({"type": "Feature", "geometry": {"type": "Point", "coordinates": c},
-                         "properties": {"kind": "visit", "node": v, "order": k}})
+                         "properties": {"kind": "visit", "node": v, "name": node_name(names, v), "order": k}})
     summary = {key: value for key, value in report_to_dict(report).items() if key != "legs" and key != "reroutes"}
     data = {"type": "FeatureCollection", "properties": summary, "features": features}
     _write(json.dumps(data), path, overwrite)
     return data
 
 
-LEG_COLUMNS = ("index", "from", "to", "start_time", "expected_time", "actual_time", "planned_time", "compute_time",
-               "path_status")
+LEG_COLUMNS = ("leg", "from_node", "from_name", "to_node", "to_name", "start_time_s", "expected_time_s",
+               "actual_time_s", "planned_time_s", "compute_time_s", "path_status")
 
 
-def legs_to_csv(report: "_core.MissionReport", *, path: Optional[PathLike] = None, overwrite: bool = False) -> str:
-    """The flown legs as CSV (seconds; an unflyable leg's time is 'inf')."""
+def legs_to_csv(report: "_core.MissionReport", *, names: Optional[Sequence[str]] = None,
+                path: Optional[PathLike] = None, overwrite: bool = False) -> str:
+    """The flown legs as CSV, one row per leg numbered from 1, each node with its name (its number
+    without names); times in seconds (an unflyable leg's is 'inf')."""
     out = io.StringIO()
     w = csv.writer(out, lineterminator="\n")
     w.writerow(LEG_COLUMNS)
-    for k, leg in enumerate(report.legs):
-        w.writerow([k, leg.from_node, leg.to_node, repr(leg.start_time), repr(leg.expected_time),
-                    repr(leg.actual_time), repr(leg.planned_time), repr(leg.compute_time), leg.path_status])
+    for k, leg in enumerate(report.legs, 1):
+        w.writerow([k, leg.from_node, node_name(names, leg.from_node), leg.to_node, node_name(names, leg.to_node),
+                    repr(leg.start_time), repr(leg.expected_time), repr(leg.actual_time), repr(leg.planned_time),
+                    repr(leg.compute_time), leg.path_status])
     _write(out.getvalue(), path, overwrite)
     return out.getvalue()
 
 
 def route_to_csv(graph: "_core.OperatingGraph", route: Any, *, frame: Optional[LocalFrame] = None,
-                 path: Optional[PathLike] = None, overwrite: bool = False) -> str:
-    """A route's stops as CSV: order, node, x, y, z (m) and, given the frame, lon and lat."""
+                 names: Optional[Sequence[str]] = None, path: Optional[PathLike] = None,
+                 overwrite: bool = False) -> str:
+    """A route's stops as CSV: order, node, name, x_m, y_m, z_m and, given the frame, lon_deg and
+    lat_deg."""
+    names = check_names(names, graph.n_nodes)
     nodes = _nodes(graph, _route_nodes(route))
     out = io.StringIO()
     w = csv.writer(out, lineterminator="\n")
-    w.writerow(["order", "node", "x", "y", "z"] + (["lon", "lat"] if frame is not None else []))
+    w.writerow(["order", "node", "name", "x_m", "y_m", "z_m"] + (["lon_deg", "lat_deg"] if frame is not None else []))
     for k, v in enumerate(nodes):
         x, y, z = (float(c) for c in graph.positions[v])
-        row = [k, v, repr(x), repr(y), repr(z)]
+        row = [k, v, node_name(names, v), repr(x), repr(y), repr(z)]
         if frame is not None:
             lon, lat = _need_frame(frame).to_lonlat(x, y)
             row += [repr(float(lon)), repr(float(lat))]

@@ -391,6 +391,13 @@ class Scenario:
         circulations = truth.circulations * (1.0 + e * rng.standard_normal(len(truth.circulations)))
         return self._obstructed(self._sampled(_core.LambVortexField(centers, radii, circulations)))
 
+    def node_names(self) -> list:
+        """One name per node of graph(): the waypoints' names, or the node numbers ("0", "1", ...)
+        for a graph without names (the synthetic set-up)."""
+        if self.waypoints:
+            return [str(n) for n in self._waypoints().names]
+        return [str(k) for k in range(self.n_nodes)]
+
     def endpoints(self, graph: "_core.OperatingGraph") -> tuple:
         """Start and target: the named waypoints, or the node nearest the south-west corner of the
         graph's extent and the one nearest the north-east."""

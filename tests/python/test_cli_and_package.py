@@ -145,7 +145,15 @@ def test_reproduce_command(tmp_path):
             assert 0 <= m["remaining_time"] and m["route_time"] <= 7200.0
     with (out / "missions.csv").open() as f:
         rows = list(csv.DictReader(f))
-    assert len(rows) == 3
+    assert len(rows) == 3 and "route_time_s" in rows[0] and "remaining_time_s" in rows[0]  # units in headers
+    with (out / "visits.csv").open() as f:
+        visits = list(csv.DictReader(f))
+    for m in summary["missions"]:  # one row per visit, where a list was packed into a cell
+        assert [int(v["node"]) for v in visits if int(v["seed"]) == m["seed"]] == m["visited"]
+    report_md = (out / "report.md").read_text()
+    assert "## Files" in report_md and "- `visits.csv`:" in report_md
+    for n in range(2, 8):
+        assert f"*Fig. {n}:" in report_md  # a caption per figure
     for name in ["report.md", "fig2_paths.png", "fig3_convergence.png", "fig4_compute.png", "fig5_leg_times.png",
                  "fig6_reroutes.png", "fig7_mission_time.png"]:
         assert (out / name).stat().st_size > 100, name

@@ -55,12 +55,12 @@ def test_legs_route_and_report_as_csv_and_json(mission, tmp_path):
     rows = list(csv.DictReader(io.StringIO(ap.export.legs_to_csv(report, path=tmp_path / "legs.csv"))))
     assert len(rows) == len(report.legs)
     for row, leg in zip(rows, report.legs):
-        assert float(row["actual_time"]) == leg.actual_time and int(row["to"]) == leg.to_node  # exact floats
+        assert float(row["actual_time_s"]) == leg.actual_time and int(row["to_node"]) == leg.to_node  # exact floats
     text = ap.export.route_to_csv(graph, report.first_route, frame=frame)
     stops = list(csv.DictReader(io.StringIO(text)))
     assert [int(s["node"]) for s in stops] == list(report.first_route)
     lon, lat = frame.to_lonlat(graph.positions[report.first_route[0], 0], graph.positions[report.first_route[0], 1])
-    assert float(stops[0]["lon"]) == pytest.approx(float(lon), abs=1e-12)
+    assert float(stops[0]["lon_deg"]) == pytest.approx(float(lon), abs=1e-12)
     assert json.loads(ap.export.report_to_json(report)) == json.loads(json.dumps(report_to_dict(report, paths=True)))
     with pytest.raises(ValueError, match="nodes"):
         ap.export.route_to_csv(graph, [0, 99])

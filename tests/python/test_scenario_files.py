@@ -58,9 +58,35 @@ def test_the_cli_writes_geojson_for_geographic_scenarios(scenario_dir, capsys):
     assert geo["properties"]["status"] == report["status"] == "completed"
     lon = [c[0] for f in geo["features"] if f["properties"]["kind"] == "leg" for c in f["geometry"]["coordinates"]]
     assert -4.4 < min(lon) and max(lon) < -3.6
-    assert (out / "legs.csv").read_text().startswith("index,from,to")
     assert main(["mission", str(scenario_dir / "mission.toml"), "--out", str(out)]) == 2  # no silent overwrite
     assert "exists" in capsys.readouterr().err
+
+
+def test_waypoints_are_shown_by_name_with_one_numbering_and_units(scenario_dir, capsys):
+    import csv
+
+    out = scenario_dir / "named"
+    assert main(["mission", str(scenario_dir / "mission.toml"), "--out", str(out)]) == 0
+    table = capsys.readouterr().out.splitlines()
+    assert table[0].split()[:3] == ["leg", "from", "to"]
+    assert table[1].split()[:3] == ["1", "A", table[1].split()[2]] and table[1].split()[2] in "BCDEF"
+    report = json.loads((out / "report.json").read_text())
+    names = "ABCDEF"
+    assert report["visited_names"] == [names[v] for v in report["visited"]]
+    assert report["visited_names"][0] == "A" and report["visited_names"][-1] == "F"
+    with (out / "legs.csv").open() as f:
+        rows = list(csv.DictReader(f))
+    assert list(rows[0]) == ["leg", "from_node", "from_name", "to_node", "to_name", "start_time_s", "expected_time_s",
+                             "actual_time_s", "planned_time_s", "compute_time_s", "path_status"]
+    assert [int(r["leg"]) for r in rows] == list(range(1, len(report["legs"]) + 1))  # from 1, as the table
+    assert [r["from_name"] for r in rows] == [names[leg["from"]] for leg in report["legs"]]
+    assert rows[-1]["to_name"] == "F"
+    geo = json.loads((out / "mission.geojson").read_text())
+    legs = [f["properties"] for f in geo["features"] if f["properties"]["kind"] == "leg"]
+    assert [g["leg"] for g in legs] == [int(r["leg"]) for r in rows]
+    assert [g["to_name"] for g in legs] == [r["to_name"] for r in rows]
+    visits = [f["properties"]["name"] for f in geo["features"] if f["properties"]["kind"] == "visit"]
+    assert visits == report["visited_names"]
 
 
 @pytest.mark.parametrize("line, match", [
