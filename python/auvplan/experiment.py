@@ -6,7 +6,7 @@ headers), visits.csv (one row per node visited), reports.json, report.md (the ta
 with its caption, the files listed) and the figures
 fig2_paths.png (legs over the current), fig3_convergence.png (one leg's search), fig4_compute.png
 (route and path planning times per mission), fig5_leg_times.png (t_ij against T_℘), fig6_reroutes.png
-(one mission's first and re-planned routes) and fig7_mission_time.png (mission time against the battery).
+(one mission's first and re-planned routes) and fig7_mission_time.png (the battery left per mission).
 """
 
 from __future__ import annotations
@@ -41,11 +41,12 @@ CAPTIONS = {
     "fig2_paths.png": "Fig. 2: the first mission's flown legs over the true current field.",
     "fig3_convergence.png": "Fig. 3: the local path planner's search on the first mission's first leg: best cost "
                             "per iteration and the constraint violations.",
-    "fig4_compute.png": "Fig. 4: route and path planning time of each mission.",
+    "fig4_compute.png": "Fig. 4: route and path planning time of each mission, by mission seed.",
     "fig5_leg_times.png": "Fig. 5: every leg of every mission, flown time against its expected time t_ij "
                           "(on the dashed line a leg took what the route planner expected).",
     "fig6_reroutes.png": "Fig. 6: the first route and the re-planned routes of the mission that re-routed most.",
-    "fig7_mission_time.png": "Fig. 7: each mission's time T_R against the battery T_tau.",
+    "fig7_mission_time.png": "Fig. 7: the battery left at the target by each mission (T_tau - T_R; below zero: "
+                             "the battery ran out), by mission seed, with the mean battery use.",
 }
 FILES = {
     "summary.json": "the missions and their means",
@@ -106,7 +107,9 @@ def _figures(results: List[tuple], out: Path) -> List[str]:
     names = []
     scenario, first = results[0]
     truth = scenario.truth_field()
-    plots.plot_field(truth, [leg.path for leg in first.legs], save=str(out / "fig2_paths.png"))
+    fig = plots.plot_field(truth, [leg.path for leg in first.legs])
+    fig.axes[0].set_title(f"Mission seed {scenario.seed}: the legs flown over the true current")
+    fig.savefig(out / "fig2_paths.png", dpi=150, bbox_inches="tight")
     names.append("fig2_paths.png")
     plt.close("all")
 
@@ -115,16 +118,20 @@ def _figures(results: List[tuple], out: Path) -> List[str]:
         leg = first.legs[0]
         again = plan_local_path(graph.positions[leg.from_node], graph.positions[leg.to_node], truth,
                                 scenario.vehicle(), seed=scenario.seed, start_time=leg.start_time)
-        plots.plot_convergence(again, save=str(out / "fig3_convergence.png"))
+        fig = plots.plot_convergence(again)
+        fig.suptitle(f"Mission seed {scenario.seed}, leg 1 (node {leg.from_node} to node {leg.to_node})", y=1.03)
+        fig.savefig(out / "fig3_convergence.png", dpi=150, bbox_inches="tight")
         names.append("fig3_convergence.png")
         plt.close("all")
 
-    k = np.arange(1, len(results) + 1)
+    # Missions are independent: points per mission seed, no line joining them.
+    k = np.array([sc.seed for sc, _ in results])
     fig, ax = plt.subplots(figsize=(8, 4))
-    ax.plot(k, [r.route_compute_time for _, r in results], "o-", label="route planning")
-    ax.plot(k, [r.path_compute_time for _, r in results], "s-", label="path planning (all legs)")
-    ax.set_xlabel("mission")
+    ax.plot(k, [r.route_compute_time for _, r in results], "o", label="route planning (first plan and re-plans)")
+    ax.plot(k, [r.path_compute_time for _, r in results], "s", label="path planning (all legs)")
+    ax.set_xlabel("mission seed")
     ax.set_ylabel("compute time (s)")
+    ax.set_ylim(bottom=0)
     ax.set_title("Planning time per mission")
     ax.legend()
     fig.savefig(out / "fig4_compute.png", dpi=150, bbox_inches="tight")
@@ -149,17 +156,23 @@ def _figures(results: List[tuple], out: Path) -> List[str]:
     scenario, most = max(results, key=lambda sr: len(sr[1].reroutes))
     routes = [most.first_route] + [r.new_route for r in most.reroutes if r.new_route]
     labels = ["first route"] + [f"re-route {i + 1} at node {r.at_node}" for i, r in enumerate(most.reroutes) if r.new_route]
-    plots.plot_routes(scenario.graph(), routes, labels=labels, save=str(out / "fig6_reroutes.png"))
+    fig = plots.plot_routes(scenario.graph(), routes, labels=labels)
+    fig.axes[0].set_title(f"Mission seed {scenario.seed}: the first route and its {len(routes) - 1} re-route(s)")
+    fig.savefig(out / "fig6_reroutes.png", dpi=150, bbox_inches="tight")
     names.append("fig6_reroutes.png")
     plt.close("all")
 
+    # The margin is the point: the battery left at the target per mission (T_tau - T_R), on a
+    # scale where tens of seconds show, with its zero line (below it: the battery ran out).
+    left = np.array([r.battery_time - r.route_time for _, r in results])
+    use = np.mean([r.route_time / r.battery_time for _, r in results])
     fig, ax = plt.subplots(figsize=(8, 4))
-    ax.bar(k, [r.route_time for _, r in results], label=r"mission time $T_R$")
-    ax.axhline(results[0][1].battery_time, color="r", lw=1.5, label=r"battery $T_\tau$")
-    ax.set_xlabel("mission")
-    ax.set_ylabel("time (s)")
-    ax.set_title("Mission time against the battery")
-    ax.legend(loc="lower right")
+    ax.bar(k, left, color=np.where(left >= 0, "tab:blue", "tab:red"), label=r"battery left $T_\tau - T_R$")
+    ax.axhline(0.0, color="k", lw=1)
+    ax.set_xlabel("mission seed")
+    ax.set_ylabel("battery left at the target (s)")
+    ax.set_title(f"Battery left per mission (mean battery use {100 * use:.1f} % of {results[0][1].battery_time:.0f} s)")
+    ax.legend(loc="upper right")
     fig.savefig(out / "fig7_mission_time.png", dpi=150, bbox_inches="tight")
     names.append("fig7_mission_time.png")
     plt.close(fig)
