@@ -48,7 +48,7 @@ def _positions(frame: LocalFrame, xyz: np.ndarray) -> List[List[float]]:
     return [[float(a), float(b), float(-c)] for a, b, c in zip(np.atleast_1d(lon), np.atleast_1d(lat), xyz[:, 2])]
 
 
-def _nodes(graph: "_core.OperatingGraph", nodes: Sequence[int]) -> List[int]:
+def _nodes(graph: _core.OperatingGraph, nodes: Sequence[int]) -> List[int]:
     out = []
     for k, v in enumerate(nodes):
         if isinstance(v, bool) or not isinstance(v, (int, np.integer)) or not 0 <= int(v) < graph.n_nodes:
@@ -61,7 +61,7 @@ def _route_nodes(route: Any) -> List[int]:
     return list(route.nodes) if hasattr(route, "nodes") else list(route)
 
 
-def route_to_geojson(graph: "_core.OperatingGraph", route: Any, frame: LocalFrame, *,
+def route_to_geojson(graph: _core.OperatingGraph, route: Any, frame: LocalFrame, *,
                      names: Optional[Sequence[str]] = None, path: Optional[PathLike] = None,
                      overwrite: bool = False) -> Dict[str, Any]:
     """A route (a Route or a node list) as a FeatureCollection: the route as a LineString through its
@@ -84,7 +84,7 @@ def route_to_geojson(graph: "_core.OperatingGraph", route: Any, frame: LocalFram
     return data
 
 
-def report_to_geojson(graph: "_core.OperatingGraph", report: "_core.MissionReport", frame: LocalFrame, *,
+def report_to_geojson(graph: _core.OperatingGraph, report: _core.MissionReport, frame: LocalFrame, *,
                       names: Optional[Sequence[str]] = None, path: Optional[PathLike] = None,
                       overwrite: bool = False) -> Dict[str, Any]:
     """A mission as a FeatureCollection: each flown leg's path (kind "leg": its number from 1, from,
@@ -126,7 +126,7 @@ LEG_COLUMNS = ("leg", "from_node", "from_name", "to_node", "to_name", "start_tim
                "actual_time_s", "planned_time_s", "compute_time_s", "path_status")
 
 
-def legs_to_csv(report: "_core.MissionReport", *, names: Optional[Sequence[str]] = None,
+def legs_to_csv(report: _core.MissionReport, *, names: Optional[Sequence[str]] = None,
                 path: Optional[PathLike] = None, overwrite: bool = False) -> str:
     """The flown legs as CSV, one row per leg numbered from 1, each node with its name (its number
     without names); times in seconds (an unflyable leg's is 'inf')."""
@@ -141,7 +141,7 @@ def legs_to_csv(report: "_core.MissionReport", *, names: Optional[Sequence[str]]
     return out.getvalue()
 
 
-def route_to_csv(graph: "_core.OperatingGraph", route: Any, *, frame: Optional[LocalFrame] = None,
+def route_to_csv(graph: _core.OperatingGraph, route: Any, *, frame: Optional[LocalFrame] = None,
                  names: Optional[Sequence[str]] = None, path: Optional[PathLike] = None,
                  overwrite: bool = False) -> str:
     """A route's stops as CSV: order, node, name, x_m, y_m, z_m and, given the frame, lon_deg and
@@ -162,7 +162,7 @@ def route_to_csv(graph: "_core.OperatingGraph", route: Any, *, frame: Optional[L
     return out.getvalue()
 
 
-def report_to_json(report: "_core.MissionReport", *, paths: bool = True, path: Optional[PathLike] = None,
+def report_to_json(report: _core.MissionReport, *, paths: bool = True, path: Optional[PathLike] = None,
                    overwrite: bool = False) -> str:
     """The whole report as JSON (with each leg's path samples unless paths=False)."""
     text = json.dumps(report_to_dict(report, paths=paths), indent=1)

@@ -8,7 +8,7 @@ from typing import Any, Dict, Tuple
 from . import _core, _options
 
 
-def _map_bounds(value: Any) -> "_core.MapBounds":
+def _map_bounds(value: Any) -> _core.MapBounds:
     """(x_min, x_max, y_min, y_max) or (..., z_min, z_max), or a MapBounds."""
     if isinstance(value, _core.MapBounds):
         return value
@@ -25,7 +25,7 @@ def _map_bounds(value: Any) -> "_core.MapBounds":
     return bounds
 
 
-def _targets(options: "_core.LocalPathOptions", solver: str) -> Dict[str, Tuple[Any, str]]:
+def _targets(options: _core.LocalPathOptions, solver: str) -> Dict[str, Tuple[Any, str]]:
     solver_options = options.settings.foa if solver == "foa" else options.settings.nlopt
     targets = {}
     targets.update(_options.fields(solver_options, exclude=("seed", "initial_population", "initial_point")))
@@ -39,14 +39,14 @@ def _targets(options: "_core.LocalPathOptions", solver: str) -> Dict[str, Tuple[
 def plan_local_path(
     start: Any,
     goal: Any,
-    field: "_core.CurrentField",
-    vehicle: "_core.Vehicle",
+    field: _core.CurrentField,
+    vehicle: _core.Vehicle,
     *,
     cost_model: str = "physical",
     solver: str = "foa",
     seed: int = 0,
     **options: Any,
-) -> "_core.LocalPath":
+) -> _core.LocalPath:
     """The path of one leg from ``start`` (3,) to ``goal`` (3,) (m; x east, y north, z depth).
 
     cost_model: "physical" (constant water speed, the ground track followed) or "paper" (eq. 6-7).

@@ -51,7 +51,7 @@ def _ring(coords: Any, frame: Optional[LocalFrame], where: str) -> np.ndarray:
     return np.column_stack([x, y])
 
 
-def zones_from_geojson(data: Union[str, Path, dict], frame: Optional[LocalFrame] = None) -> List["_core.NoGoZone"]:
+def zones_from_geojson(data: Union[str, Path, dict], frame: Optional[LocalFrame] = None) -> List[_core.NoGoZone]:
     """The no-go zones of a GeoJSON FeatureCollection (see the module's description)."""
     data = feature_collection(data, "obstacles")
     zones = []
@@ -78,7 +78,7 @@ def zones_from_geojson(data: Union[str, Path, dict], frame: Optional[LocalFrame]
 
 
 def bathymetry_from_dataset(data: Any, frame: Optional[LocalFrame] = None, variable: Optional[str] = None,
-                            bbox: Optional[Sequence[float]] = None) -> "_core.Bathymetry":
+                            bbox: Optional[Sequence[float]] = None) -> _core.Bathymetry:
     """The seabed of a bathymetry grid (see the module's description). bbox: (lon_min, lat_min,
     lon_max, lat_max) (metres for a grid in metres): only that window (plus two nodes) is read."""
     from .currents import _geometry as geo
@@ -141,9 +141,9 @@ def bathymetry_from_dataset(data: Any, frame: Optional[LocalFrame] = None, varia
             ds.close()
 
 
-def obstruct(field: "_core.CurrentField", zones: Sequence["_core.NoGoZone"] = (),
-             bathymetry: Optional["_core.Bathymetry"] = None, min_altitude: float = 0.0,
-             max_depth: float = math.inf) -> "_core.ObstructedField":
+def obstruct(field: _core.CurrentField, zones: Sequence[_core.NoGoZone] = (),
+             bathymetry: Optional[_core.Bathymetry] = None, min_altitude: float = 0.0,
+             max_depth: float = math.inf) -> _core.ObstructedField:
     """The field with these obstacles: forbidden to every planner."""
     return _core.ObstructedField(field, _core.Obstacles(list(zones), bathymetry=bathymetry, min_altitude=min_altitude,
                                                         max_depth=max_depth))

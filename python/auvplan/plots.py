@@ -37,7 +37,7 @@ def _finish(fig, save: Optional[str]):
 
 
 def plot_field(
-    field: "_core.CurrentField",
+    field: _core.CurrentField,
     paths: Iterable[Any] = (),
     *,
     extent: Optional[Tuple[float, float, float, float]] = None,
@@ -258,11 +258,11 @@ _ROUTE_STYLES = ["-", "--", "-.", ":"]
 
 
 def plot_routes(
-    graph: "_core.OperatingGraph",
+    graph: _core.OperatingGraph,
     routes: Iterable[Any] = (),
     *,
     labels: Optional[Sequence[str]] = None,
-    field: Optional["_core.CurrentField"] = None,
+    field: Optional[_core.CurrentField] = None,
     ax: Any = None,
     save: Optional[str] = None,
 ):

@@ -29,7 +29,7 @@ def check_names(names: Optional[Sequence[str]], n_nodes: int) -> Optional[Sequen
     return names
 
 
-def report_to_dict(report: "_core.MissionReport", *, paths: bool = False,
+def report_to_dict(report: _core.MissionReport, *, paths: bool = False,
                    names: Optional[Sequence[str]] = None) -> Dict[str, Any]:
     """The report as JSON-ready data (seconds; a leg's path samples only with paths=True; with
     names, each node number has its name beside it: from_name, visited_names, ...)."""
@@ -85,7 +85,7 @@ def report_to_dict(report: "_core.MissionReport", *, paths: bool = False,
     return data
 
 
-def legs_table(report: "_core.MissionReport", names: Optional[Sequence[str]] = None) -> str:
+def legs_table(report: _core.MissionReport, names: Optional[Sequence[str]] = None) -> str:
     """A fixed-width table of the legs (numbered from 1; nodes by name when names are given), then
     the mission's totals."""
     rerouted_after = {}

@@ -9,7 +9,7 @@ from typing import Any, Iterable, Optional
 from . import _core, _options
 
 
-def _node(graph: "_core.OperatingGraph", value: Any, name: str) -> int:
+def _node(graph: _core.OperatingGraph, value: Any, name: str) -> int:
     if isinstance(value, bool):
         raise ValueError(f"{name} = {value!r}: must be a node index")
     try:
@@ -21,7 +21,7 @@ def _node(graph: "_core.OperatingGraph", value: Any, name: str) -> int:
     return node
 
 
-def _edges(graph: "_core.OperatingGraph", value: Optional[Iterable[Any]]) -> list:
+def _edges(graph: _core.OperatingGraph, value: Optional[Iterable[Any]]) -> list:
     """Edge indices, or (a, b) node pairs, as edge indices."""
     out = []
     for item in value or ():
@@ -43,7 +43,7 @@ def _edges(graph: "_core.OperatingGraph", value: Optional[Iterable[Any]]) -> lis
 
 
 def request(graph, start, target, budget, vehicle=None, *, field=None, cost_model="physical", edge_times=None,
-            delays=None, removed_edges=None, collected=None) -> "_core.RouteRequest":
+            delays=None, removed_edges=None, collected=None) -> _core.RouteRequest:
     """The RouteRequest plan_route builds (also for ap.check_route)."""
     r = _core.RouteRequest()
     r.start = _node(graph, start, "start")
@@ -72,13 +72,13 @@ def request(graph, start, target, budget, vehicle=None, *, field=None, cost_mode
 
 
 def plan_route(
-    graph: "_core.OperatingGraph",
+    graph: _core.OperatingGraph,
     start: int,
     target: int,
     budget: float,
-    vehicle: Optional["_core.Vehicle"] = None,
+    vehicle: Optional[_core.Vehicle] = None,
     *,
-    field: Optional["_core.CurrentField"] = None,
+    field: Optional[_core.CurrentField] = None,
     objective: str = "score",
     cost_model: str = "physical",
     solver: str = "foa+ls",
@@ -88,7 +88,7 @@ def plan_route(
     removed_edges: Optional[Iterable[Any]] = None,
     collected: Optional[Iterable[int]] = None,
     **options: Any,
-) -> "_core.Route":
+) -> _core.Route:
     """The route from ``start`` to ``target`` (node indices) within ``budget`` seconds.
 
     objective: "score" (collect the most node score; ties to the shorter time), "score_fill" (the

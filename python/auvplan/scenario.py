@@ -129,7 +129,7 @@ class Scenario:
     planners: dict = dataclasses.field(default_factory=dict)
 
     @staticmethod
-    def paper(seed: int = 0) -> "Scenario":
+    def paper(seed: int = 0) -> Scenario:
         """The paper's set-up with this seed: a seeded 40-node operating graph in 10 km x 10 km x 100 m,
         11 seeded Lamb vortices, the paper's vehicle, a 7 200 s battery, the start nearest the
         south-west corner and the target nearest the north-east one."""
@@ -281,7 +281,7 @@ class Scenario:
                 o["time_origin"] = self.currents_time_origin  # a date
         return o
 
-    def _data_field(self) -> "_core.CurrentField":
+    def _data_field(self) -> _core.CurrentField:
         from . import currents
 
         cached = getattr(self, "_field_cache", None)
@@ -320,13 +320,13 @@ class Scenario:
         window["depth_range"] = (float(p[:, 2].min()), float(p[:, 2].max()))
         return window
 
-    def vehicle(self) -> "_core.Vehicle":
+    def vehicle(self) -> _core.Vehicle:
         """The vehicle: the paper's kinematic limits at this scenario's speed (speed_knots)."""
         p = _core.Vehicle.paper()
         return _core.Vehicle(speed=self.speed_knots * 1852.0 / 3600.0, surge_max=p.surge_max, sway_max=p.sway_max,
                              pitch_max=p.pitch_max, yaw_rate_max=p.yaw_rate_max, crab_angle_max=p.crab_angle_max)
 
-    def graph(self) -> "_core.OperatingGraph":
+    def graph(self) -> _core.OperatingGraph:
         """The operating graph: the scenario's waypoints (file or table) joined to their k_nearest,
         or a seeded random graph of n_nodes."""
         self.validate()
@@ -335,20 +335,20 @@ class Scenario:
         return _core.OperatingGraph.random(self.n_nodes, (self.extent_x, self.extent_y, self.extent_z), self.seed,
                                            k_nearest=self.k_nearest)
 
-    def _vortices(self) -> "_core.LambVortexField":
+    def _vortices(self) -> _core.LambVortexField:
         return _core.LambVortexField.random(self.n_vortices, [self.extent_x, self.extent_y], self.seed,
                                             radius_range=[self.radius_min, self.radius_max],
                                             peak_speed_ratio=self.peak_speed_ratio,
                                             vehicle_speed=self.vehicle().speed)
 
-    def _sampled(self, field: "_core.CurrentField") -> "_core.GridCurrentField":
+    def _sampled(self, field: _core.CurrentField) -> _core.GridCurrentField:
         x = np.linspace(0.0, self.extent_x, self.grid)
         y = np.linspace(0.0, self.extent_y, self.grid)
         gx, gy = np.meshgrid(x, y)
         uv = field.velocity(np.column_stack([gx.ravel(), gy.ravel()]))
         return _core.GridCurrentField(x, y, uv[:, 0].reshape(gx.shape), uv[:, 1].reshape(gx.shape))
 
-    def _obstructed(self, field: "_core.CurrentField") -> "_core.CurrentField":
+    def _obstructed(self, field: _core.CurrentField) -> _core.CurrentField:
         """The field with the scenario's obstacles, if it has any."""
         if not (self.obstacles or self.bathymetry or self.max_depth):
             return field
@@ -367,7 +367,7 @@ class Scenario:
                 raise ValueError(f"scenario.bathymetry: {e}") from None
         return obstacles.obstruct(field, zones, seabed, self.min_altitude, self.max_depth or math.inf)
 
-    def truth_field(self) -> "_core.CurrentField":
+    def truth_field(self) -> _core.CurrentField:
         """The current the vehicle meets: the currents file, or the vortices sampled on the grid
         (the paper's sampling); with the obstacles, if any."""
         self.validate()
@@ -375,7 +375,7 @@ class Scenario:
             return self._obstructed(self._data_field())
         return self._obstructed(self._sampled(self._vortices()))
 
-    def forecast_field(self, seed: Optional[int] = None) -> "_core.GridCurrentField":
+    def forecast_field(self, seed: Optional[int] = None) -> _core.GridCurrentField:
         """The current the planners see: the truth, or with forecast_error > 0 the truth's vortices
         perturbed (seeded by `seed`, default the scenario's)."""
         self.validate()
@@ -398,7 +398,7 @@ class Scenario:
             return [str(n) for n in self._waypoints().names]
         return [str(k) for k in range(self.n_nodes)]
 
-    def endpoints(self, graph: "_core.OperatingGraph") -> tuple:
+    def endpoints(self, graph: _core.OperatingGraph) -> tuple:
         """Start and target: the named waypoints, or the node nearest the south-west corner of the
         graph's extent and the one nearest the north-east."""
         if self.start or self.target:
@@ -414,7 +414,7 @@ class Scenario:
             return (s if start is None else start), (t if target is None else target)
         return self._corners(graph)
 
-    def _corners(self, graph: "_core.OperatingGraph") -> tuple:
+    def _corners(self, graph: _core.OperatingGraph) -> tuple:
         p = graph.positions[:, :2]
         if self.waypoints:  # the corners of the waypoints' own extent
             lo, hi = p.min(axis=0), p.max(axis=0)
@@ -443,7 +443,7 @@ class Scenario:
         write_atomic(Path(path), self.to_toml())
 
     @staticmethod
-    def from_toml(text: str) -> "Scenario":
+    def from_toml(text: str) -> Scenario:
         """The scenario in TOML text; an unknown key or a value of the wrong type is a ValueError
         naming it."""
         try:
@@ -479,7 +479,7 @@ class Scenario:
         return s
 
     @staticmethod
-    def load(path: Union[str, Path], allow_outside: bool = False) -> "Scenario":
+    def load(path: Union[str, Path], allow_outside: bool = False) -> Scenario:
         """The scenario in a TOML file. The files it names are relative to its folder and must lie
         under it unless allow_outside is true."""
         p = Path(path)
@@ -496,7 +496,7 @@ class Scenario:
 
 
 def mission_options(scenario: Scenario, seed: int, options: dict, context: str,
-                    planners_only: bool = False) -> "_core.MissionOptions":
+                    planners_only: bool = False) -> _core.MissionOptions:
     """The supervisor's options: the scenario's policy and policy settings, then `options` (named
     as run_mission takes them, or only the planners' when planners_only; an unknown name or a bad
     value is a ValueError naming `context`)."""
@@ -518,7 +518,7 @@ def mission_options(scenario: Scenario, seed: int, options: dict, context: str,
     return o
 
 
-def run_mission(scenario: Scenario, seed: int = 0, **options: Any) -> "_core.MissionReport":
+def run_mission(scenario: Scenario, seed: int = 0, **options: Any) -> _core.MissionReport:
     """Fly the scenario's mission: plan in the forecast field, fly through the truth.
 
     seed: the planners' seed (and the forecast error's). options: policy ("paper" | "reserve" |

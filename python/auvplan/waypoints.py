@@ -30,7 +30,7 @@ class Waypoints:
     """An operating graph read from a file, with its waypoints' names and the frame used (None
     for a file in metres)."""
 
-    graph: "_core.OperatingGraph"
+    graph: _core.OperatingGraph
     names: List[str]
     frame: Optional[LocalFrame]
 

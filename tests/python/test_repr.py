@@ -7,6 +7,7 @@ import numpy as np
 import pytest
 
 import auvplan as ap
+import auvplan.plots
 
 CLASSES = [getattr(ap, n) for n in ap.__all__
            if inspect.isclass(getattr(ap, n)) and not issubclass(getattr(ap, n), BaseException)]
@@ -40,3 +41,20 @@ def test_mission_objects_print_their_identifying_values():
     assert repr(field).startswith("LambVortexField(centers=") and " object at " not in repr(field)
     spline = ap.BSpline(np.array([[0, 0, 0], [1, 1, 1], [2, 0, 1], [3, 0, 0]], dtype=float))
     assert repr(spline) == "BSpline(degree=3, control_points=array(4, 3))"
+
+
+def _public_functions():
+    for module in (ap, ap.export, ap.plots, ap.waypoints, ap.currents, ap.obstacles):
+        for name in getattr(module, "__all__", [n for n in dir(module) if not n.startswith("_")]):
+            f = getattr(module, name)
+            if inspect.isfunction(f) and f.__module__.startswith("auvplan"):
+                yield f"{module.__name__}.{name}", f
+    for name in ("paper", "load", "save", "from_toml", "to_toml", "graph", "node_names", "validate"):
+        yield f"Scenario.{name}", getattr(ap.Scenario, name)
+
+
+@pytest.mark.parametrize("name, f", list(_public_functions()), ids=[n for n, _ in _public_functions()])
+def test_python_signatures_show_types_not_quoted_strings(name, f):
+    assert "\"'" not in str(inspect.signature(f)) and "'\"" not in str(inspect.signature(f)), name
+    inspect.signature(f, eval_str=True)  # every annotation names a real type
+    assert (f.__doc__ or "").strip(), f"{name} has no docstring"

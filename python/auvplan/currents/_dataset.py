@@ -173,7 +173,7 @@ def from_dataset(data: Any, *, u: Optional[str] = None, v: Optional[str] = None,
                  s_level: Optional[int] = None, out_of_domain: str = "error", grid: Any = None,
                  components: str = "auto", bbox: Optional[Sequence[float]] = None,
                  time_range: Optional[Sequence[float]] = None,
-                 depth_range: Optional[Sequence[float]] = None) -> "_core.CurrentField":
+                 depth_range: Optional[Sequence[float]] = None) -> _core.CurrentField:
     """The current field of a dataset or file (see auvplan.currents).
 
     u, v: the velocity variables (found when omitted). origin: (lat, lon) of the local frame for

@@ -25,7 +25,7 @@ def _grid(pts: np.ndarray, resolution: float):
 
 
 def from_points(table: Union[str, Path, np.ndarray], *, resolution: float,
-                out_of_domain: str = "clamp") -> "_core.GridCurrentField":
+                out_of_domain: str = "clamp") -> _core.GridCurrentField:
     """Scattered points (x, y, u, v), metres and m/s, as a CSV with a header naming those columns
     (any order, other columns ignored) or an (n, 4) array, linearly interpolated onto a regular
     grid of the given spacing over their extent; outside the points' hull the field is NaN
