@@ -16,6 +16,7 @@ import csv
 import hashlib
 import io
 import json
+import math
 import os
 from pathlib import Path
 from typing import Any, Dict, List, Optional
@@ -39,12 +40,14 @@ MISSION_COLUMNS = [("seed", "seed"), ("status", "status"), ("nodes_visited", Non
 #: What each figure of reproduce shows, for report.md.
 CAPTIONS = {
     "fig2_paths.png": "Fig. 2: the first mission's flown legs over the true current field.",
-    "fig3_convergence.png": "Fig. 3: the local path planner's search on the first mission's first leg: best cost "
-                            "per iteration and the constraint violations.",
+    "fig3_convergence.png": "Fig. 3: the local path planner's search on the leg (of all missions) whose path beat "
+                            "the straight line most: the population's cost above the final best (log scale) and "
+                            "the best path's constraint violations relative to their limits.",
     "fig4_compute.png": "Fig. 4: route and path planning time of each mission, by mission seed.",
     "fig5_leg_times.png": "Fig. 5: every leg of every mission, flown time against its expected time t_ij "
                           "(on the dashed line a leg took what the route planner expected).",
-    "fig6_reroutes.png": "Fig. 6: the first route and the re-planned routes of the mission that re-routed most.",
+    "fig6_reroutes.png": "Fig. 6: the first route and the re-planned routes of the mission that re-routed most "
+                         "(nodes numbered; triangles: where the vehicle re-planned).",
     "fig7_mission_time.png": "Fig. 7: the battery left at the target by each mission (T_tau - T_R; below zero: "
                              "the battery ran out), by mission seed, with the mean battery use.",
 }
@@ -113,13 +116,24 @@ def _figures(results: List[tuple], out: Path) -> List[str]:
     names.append("fig2_paths.png")
     plt.close("all")
 
-    if first.legs:
-        graph = scenario.graph()
-        leg = first.legs[0]
-        again = plan_local_path(graph.positions[leg.from_node], graph.positions[leg.to_node], truth,
-                                scenario.vehicle(), seed=scenario.seed, start_time=leg.start_time)
-        fig = plots.plot_convergence(again)
-        fig.suptitle(f"Mission seed {scenario.seed}, leg 1 (node {leg.from_node} to node {leg.to_node})", y=1.03)
+    legs = [(sc, r, k, leg) for sc, r in results for k, leg in enumerate(r.legs, 1)]
+    if legs:
+        # Fig. 3 shows the leg where the search has the most work to do: of all missions' feasible
+        # legs, the one whose planned path beat the straight leg (t_ij) by the largest share (a leg the
+        # straight line already serves converges in a few iterations and shows nothing).
+        def gain(item):
+            leg = item[3]
+            return (leg.expected_time - leg.planned_time) / leg.planned_time if leg.planned_time > 0 else -math.inf
+
+        feasible = [item for item in legs if item[3].path_status == "feasible"]
+        sc, _, k, leg = max(feasible or legs, key=gain)
+        graph = sc.graph()
+        again = plan_local_path(graph.positions[leg.from_node], graph.positions[leg.to_node], sc.truth_field(),
+                                sc.vehicle(), seed=sc.seed, start_time=leg.start_time)
+        fig = plots.plot_convergence(again, vehicle=sc.vehicle())
+        fig.suptitle(f"Mission seed {sc.seed}, leg {k} (node {leg.from_node} to node {leg.to_node}): the leg whose "
+                     f"path beat the straight line most (t_ij {leg.expected_time:.0f} s, path {again.travel_time:.0f} s)",
+                     y=1.03)
         fig.savefig(out / "fig3_convergence.png", dpi=150, bbox_inches="tight")
         names.append("fig3_convergence.png")
         plt.close("all")
@@ -156,8 +170,10 @@ def _figures(results: List[tuple], out: Path) -> List[str]:
     scenario, most = max(results, key=lambda sr: len(sr[1].reroutes))
     routes = [most.first_route] + [r.new_route for r in most.reroutes if r.new_route]
     labels = ["first route"] + [f"re-route {i + 1} at node {r.at_node}" for i, r in enumerate(most.reroutes) if r.new_route]
-    fig = plots.plot_routes(scenario.graph(), routes, labels=labels)
-    fig.axes[0].set_title(f"Mission seed {scenario.seed}: the first route and its {len(routes) - 1} re-route(s)")
+    fig = plots.plot_routes(scenario.graph(), routes, labels=labels, names=scenario.node_names())
+    fig.axes[0].set_title(f"Mission seed {scenario.seed}: the first route and its {len(routes) - 1} re-route(s)"
+                          if len(routes) > 1 else
+                          f"No mission re-routed; mission seed {scenario.seed}'s route")
     fig.savefig(out / "fig6_reroutes.png", dpi=150, bbox_inches="tight")
     names.append("fig6_reroutes.png")
     plt.close("all")

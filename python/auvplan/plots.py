@@ -6,6 +6,7 @@ re-runs a planner: the figures read the paths and logs they are given.
 
 from __future__ import annotations
 
+import math
 from typing import Any, Iterable, Optional, Sequence, Tuple
 
 import numpy as np
@@ -211,9 +212,11 @@ _VIOLATIONS = [
 ]
 
 
-def plot_convergence(path: Any, *, save: Optional[str] = None):
-    """The search of one leg (Fig. 3): (a) the population's cost over the iterations (best,
-    median, interquartile band, worst); (b) each constraint's violation by the best path.
+def plot_convergence(path: Any, *, vehicle: Optional[_core.Vehicle] = None, save: Optional[str] = None):
+    """The search of one leg (Fig. 3): (a) how far the population's cost lies above the final best,
+    on a log scale (best so far, median, interquartile band, worst), so that the last seconds of
+    improvement show as clearly as the first thousands; (b) each constraint's violation by the best
+    path, as a share of its limit when the vehicle is given (1 = twice the limit), else in its unit.
 
     path: a LocalPath (or its .log).
     """
@@ -225,31 +228,46 @@ def plot_convergence(path: Any, *, save: Optional[str] = None):
     plt = _pyplot()
     fig, (a, b) = plt.subplots(1, 2, figsize=(12, 4.5))
     it = log.iteration
-    a.fill_between(it, log.q25, log.q75, alpha=0.3, label="population 25-75 %")
-    a.plot(it, log.median, label="population median")
-    a.plot(it, log.worst, lw=0.8, alpha=0.7, label="population worst")
-    a.plot(it, log.best, lw=2, color="k", label="best")
-    finite = np.concatenate([log.best, log.q75])
-    finite = finite[np.isfinite(finite)]
-    if finite.size and finite.max() / max(finite.min(), 1e-300) > 20:
-        a.set_yscale("log")
+    final = float(log.best[-1])
+    floor = max(1e-3, 1e-6 * abs(final)) if np.isfinite(final) else 1e-3
+
+    def above(series):
+        return np.maximum(np.asarray(series, float) - final, floor)
+
+    a.fill_between(it, above(log.q25), above(log.q75), alpha=0.3, label="population 25-75 %")
+    a.plot(it, above(log.median), label="population median")
+    a.plot(it, above(log.worst), lw=0.8, alpha=0.7, label="population worst")
+    a.plot(it, above(log.best), lw=2, color="k", label="best so far")
+    a.set_yscale("log")
     a.set_xlabel("iteration")
-    a.set_ylabel(r"cost $C_\wp$ (s)")
-    a.set_title("(a) population cost")
+    a.set_ylabel(r"cost above the final best $C_\wp - C^*$ (s)")
+    a.set_title(f"(a) population cost (final best {final:.1f} s; floor {floor:.0e} s)")
     a.legend(loc="best")
+    limits = {} if vehicle is None else {"surge": vehicle.surge_max, "sway": vehicle.sway_max,
+                                         "pitch": vehicle.pitch_max, "yaw_rate": vehicle.yaw_rate_max,
+                                         "crab": vehicle.crab_angle_max, "current": vehicle.speed}
     violations = log.violations
     drawn = 0
     for key, label in _VIOLATIONS:
-        series = violations[key]
-        if key in ("crab", "current") and not np.any(series > 0):
+        series = np.asarray(violations[key], float)
+        if not np.any(series > 0):
             continue
+        limit = limits.get(key, math.inf)
+        if math.isfinite(limit) and limit > 0:
+            series, label = series / limit, label.split(" (")[0] + " / its limit"
         b.plot(it, series, label=label)
         drawn += 1
     b.set_xlabel("iteration")
-    b.set_ylabel("violation of the best path")
-    b.set_title("(b) constraint violations")
+    b.set_xlim(it[0], it[-1])
+    b.set_ylabel("violation / limit" if vehicle is not None else "violation of the best path")
+    b.set_title("(b) constraint violations of the best path")
     if drawn:
         b.legend(loc="best")
+        b.set_ylim(bottom=0)
+    else:
+        b.text(0.5, 0.5, "no constraint violated\nby the best path at any iteration", ha="center", va="center",
+               transform=b.transAxes)
+        b.set_yticks([])
     fig.tight_layout()
     return _finish(fig, save)
 
@@ -262,22 +280,27 @@ def plot_routes(
     routes: Iterable[Any] = (),
     *,
     labels: Optional[Sequence[str]] = None,
+    names: Optional[Sequence[str]] = None,
     field: Optional[_core.CurrentField] = None,
     ax: Any = None,
     save: Optional[str] = None,
 ):
-    """The operating graph (nodes sized by score, edges thin) with routes over it, each in its own
-    colour and line style, start and end marked (the paper's Fig. 6 shows a mission's first route
-    and each re-planned one). routes: Route objects or node lists. field: drawn underneath when
-    given."""
+    """The operating graph (nodes sized by score and labelled with their names, or their numbers;
+    edges thin) with routes over it, each in its own colour and line style (the paper's Fig. 6
+    shows a mission's first route and each re-planned one). The first route's start is a circle,
+    every route's end a square, and a later route's first node (where the vehicle re-planned) a
+    triangle; the legend, outside the map, says so. routes: Route objects or node lists. field:
+    drawn underneath when given."""
     node_lists = [list(getattr(r, "nodes", r)) for r in routes]
     for i, nodes in enumerate(node_lists):
         if any(not (0 <= int(v) < graph.n_nodes) for v in nodes):
             raise ValueError(f"routes[{i}]: a node outside the graph's {graph.n_nodes} nodes")
     if labels is not None and len(labels) != len(node_lists):
         raise ValueError(f"labels: {len(labels)} given for {len(node_lists)} routes")
+    if names is not None and len(names) != graph.n_nodes:
+        raise ValueError(f"names: {len(names)} names for a graph of {graph.n_nodes} nodes")
     plt = _pyplot()
-    fig = ax.figure if ax is not None else plt.subplots(figsize=(7, 6))[0]
+    fig = ax.figure if ax is not None else plt.subplots(figsize=(8.5, 6))[0]
     ax = ax if ax is not None else fig.axes[0]
     pos = graph.positions
     if field is not None:
@@ -288,6 +311,10 @@ def plot_routes(
         ax.plot(pos[[a, b], 0], pos[[a, b], 1], color="0.75", lw=0.6, zorder=1)
     scores = graph.scores
     ax.scatter(pos[:, 0], pos[:, 1], s=12 + 30 * scores / max(scores.max(), 1e-12), color="0.35", zorder=2)
+    if graph.n_nodes <= 200:  # beyond, the labels would hide the map
+        for v in range(graph.n_nodes):
+            ax.annotate(str(v) if names is None else str(names[v]), (pos[v, 0], pos[v, 1]), xytext=(3, 3),
+                        textcoords="offset points", fontsize=7, color="0.25", zorder=11)
     for i, nodes in enumerate(node_lists):
         if not nodes:
             continue
@@ -295,12 +322,21 @@ def plot_routes(
         label = labels[i] if labels is not None else f"route {i + 1}"
         line = ax.plot(p[:, 0], p[:, 1], _ROUTE_STYLES[i % len(_ROUTE_STYLES)], lw=2.2 - 0.3 * min(i, 3),
                        label=label, zorder=3 + i)[0]
-        ax.plot(p[0, 0], p[0, 1], "o", ms=9, color=line.get_color(), zorder=10)
+        ax.plot(p[0, 0], p[0, 1], "o" if i == 0 else "^", ms=9, color=line.get_color(), zorder=10)
         ax.plot(p[-1, 0], p[-1, 1], "s", ms=9, color=line.get_color(), zorder=10)
     ax.set_aspect("equal")
     ax.set_xlabel("x east (m)")
     ax.set_ylabel("y north (m)")
     ax.set_title("Operating graph and routes")
     if node_lists:
-        ax.legend(loc="best")
+        from matplotlib.lines import Line2D
+
+        keys = [Line2D([], [], marker="o", ls="", color="0.3", ms=8, label="start"),
+                Line2D([], [], marker="s", ls="", color="0.3", ms=8, label="a route's end (the target)")]
+        if len(node_lists) > 1:
+            keys.append(Line2D([], [], marker="^", ls="", color="0.3", ms=8, label="re-planned here"))
+        keys.append(Line2D([], [], marker="o", ls="", color="0.35", ms=5, label="waypoint (size: score)"))
+        handles, _ = ax.get_legend_handles_labels()
+        ax.legend(handles=handles + keys, loc="upper left", bbox_to_anchor=(1.02, 1.0), borderaxespad=0.0,
+                  fontsize=8)
     return _finish(fig, save)

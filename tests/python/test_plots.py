@@ -38,11 +38,20 @@ def test_streamlines_of_a_grid_field_use_its_extent(tmp_path):
 
 def test_convergence_figure_has_both_panels(tmp_path, leg):
     _, p = leg
-    fig = plots.plot_convergence(p, save=str(tmp_path / "fig3.png"))
+    fig = plots.plot_convergence(p, vehicle=ap.Vehicle.paper(), save=str(tmp_path / "fig3.png"))
     a, b = fig.axes[:2]
     assert "population" in a.get_title() and "violations" in b.get_title()
-    assert len(b.lines) == 4  # v_x, v_y, θ, ψ̇ (crab and current are zero here)
-    np.testing.assert_array_equal(a.lines[-1].get_ydata(), p.log.best)
+    assert a.get_yscale() == "log"
+    # (a) the best so far, as its height above the final best (floored where it reached it)
+    final = p.log.best[-1]
+    floor = max(1e-3, 1e-6 * abs(final))
+    np.testing.assert_allclose(a.lines[-1].get_ydata(), np.maximum(p.log.best - final, floor))
+    # (b) only the constraints the best path ever violated, each relative to its limit
+    violated = [k for k in ("surge", "sway", "pitch", "yaw_rate", "crab", "current") if np.any(p.log.violations[k] > 0)]
+    assert len(b.lines) == len(violated)
+    if "pitch" in violated:
+        line = next(ln for ln in b.lines if "theta" in ln.get_label())
+        np.testing.assert_allclose(line.get_ydata(), p.log.violations["pitch"] / ap.Vehicle.paper().pitch_max)
 
 
 def test_bad_plot_input():
@@ -95,3 +104,20 @@ def test_land_is_drawn_and_the_seabed_profile_follows_each_leg(tmp_path):
         plots.plot_seabed_profiles(legs, ap.UniformCurrentField(0, 0))
     with pytest.raises(ValueError, match="depth"):
         plots.plot_seabed_profiles([np.zeros((3, 2))], seabed)
+
+
+def test_route_figure_names_nodes_and_explains_its_marks():
+    graph = ap.OperatingGraph.random(12, seed=3)
+    names = [f"wp{k}" for k in range(12)]
+    first = ap.plan_route(graph, 0, 11, 9000.0, ap.Vehicle.paper(), seed=1)
+    fig = plots.plot_routes(graph, [first, first.nodes[2:]], labels=["first route", "re-route 1"], names=names)
+    ax = fig.axes[0]
+    assert sorted(t.get_text() for t in ax.texts) == sorted(names)  # every node labelled by name
+    legend = ax.get_legend()
+    entries = [t.get_text() for t in legend.get_texts()]
+    assert entries[:2] == ["first route", "re-route 1"] and "re-planned here" in entries and "start" in entries
+    fig.canvas.draw()
+    box, map_box = legend.get_window_extent(), ax.get_window_extent()
+    assert box.x0 >= map_box.x1  # the legend sits beside the map, covering no node
+    with pytest.raises(ValueError, match="names"):
+        plots.plot_routes(graph, [first], names=names[:3])
