@@ -27,9 +27,10 @@ void bind_bspline(py::module_& m) {
                  return BSpline(c, to_int(degree, "degree"));
              }),
              py::arg("control_points"), py::arg("degree") = 3)
-        .def_property_readonly("degree", &BSpline::degree)
-        .def_property_readonly("control_points", [](const BSpline& s) { return to_numpy(s.control_points()); })
-        .def_property_readonly("knots", &BSpline::knots)
+        .def_property_readonly("degree", &BSpline::degree, "The polynomial degree (3: cubic)")
+        .def_property_readonly("control_points", [](const BSpline& s) { return to_numpy(s.control_points()); },
+                               "The control points, (n, 3) in m; the curve starts and ends at the first and last")
+        .def_property_readonly("knots", &BSpline::knots, "The clamped knot vector on [0, 1]")
         .def("evaluate", [](const BSpline& s, py::object u) { return at_parameters(u, [&](double x) { return s.evaluate(x); }); },
              py::arg("u"), "C(u): (3,) for a scalar u, (m,3) for an array")
         .def("derivative",

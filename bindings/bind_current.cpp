@@ -107,13 +107,14 @@ void bind_current(py::module_& m) {
         .def("sample", &batch_sample, py::arg("points"), py::arg("t") = 0.0,
              "The planners' lookup: like velocity, but NaN (no water or no data: forbidden) where velocity "
              "would raise DomainError under out_of_domain='error'")
-        .def_property_readonly("is_steady", &CurrentField::is_steady)
+        .def_property_readonly("is_steady", &CurrentField::is_steady, "True when the field does not change with time")
         .def_property_readonly("has_gaps", &CurrentField::has_gaps,
                                "True when the field has land, missing data or no data outside it")
         .def_property_readonly("time_span",
                                [](const CurrentField& f) { return py::make_tuple(f.time_begin(), f.time_end()); },
                                "(first, last) time the field has data for (s); (-inf, inf) when steady")
-        .def_property_readonly("out_of_domain", [](const CurrentField& f) { return policy_name(f.policy()); });
+        .def_property_readonly("out_of_domain", [](const CurrentField& f) { return policy_name(f.policy()); },
+                               "What a lookup outside the data does: 'clamp', 'zero' or 'error'");
 
     py::class_<UniformCurrentField, CurrentField, std::shared_ptr<UniformCurrentField>>(
         m, "UniformCurrentField", "The same horizontal current (u east, v north; m/s) everywhere and at all times")
@@ -121,8 +122,8 @@ void bind_current(py::module_& m) {
                  return std::make_shared<UniformCurrentField>(to_double(u, "u"), to_double(v, "v"));
              }),
              py::arg("u"), py::arg("v"))
-        .def_property_readonly("u", &UniformCurrentField::u)
-        .def_property_readonly("v", &UniformCurrentField::v)
+        .def_property_readonly("u", &UniformCurrentField::u, "The eastward current (m/s)")
+        .def_property_readonly("v", &UniformCurrentField::v, "The northward current (m/s)")
         .def("__repr__", [](const UniformCurrentField& f) {
             return "UniformCurrentField(u=" + std::to_string(f.u()) + ", v=" + std::to_string(f.v()) + ")";
         });
@@ -161,9 +162,11 @@ void bind_current(py::module_& m) {
             py::arg("peak_speed_ratio") = d.peak_speed_ratio, py::arg("vehicle_speed") = d.vehicle_speed,
             "Seeded random vortices in [0, extent]; circulations scaled so that the field's peak on a 100 x 100 "
             "grid is peak_speed_ratio * vehicle_speed")
-        .def_property_readonly("centers", [](const LambVortexField& f) { return to_numpy(f.centers()); })
-        .def_property_readonly("radii", [](const LambVortexField& f) { return to_numpy_vector(f.radii()); })
-        .def_property_readonly("circulations", [](const LambVortexField& f) { return to_numpy_vector(f.circulations()); })
+        .def_property_readonly("centers", [](const LambVortexField& f) { return to_numpy(f.centers()); },
+                               "The vortex centres, (k, 2) in m")
+        .def_property_readonly("radii", [](const LambVortexField& f) { return to_numpy_vector(f.radii()); },
+                               "The vortex radii (m)")
+        .def_property_readonly("circulations", [](const LambVortexField& f) { return to_numpy_vector(f.circulations()); }, "The vortex circulations (m^2/s; positive: anticlockwise)")
         .def_static("single_vortex_peak_speed", &LambVortexField::single_vortex_peak_speed, py::arg("radius"),
                     py::arg("circulation"))
         .def_static("peak_radius_ratio", &LambVortexField::peak_radius_ratio);
@@ -196,10 +199,14 @@ void bind_current(py::module_& m) {
              }),
              py::arg("x"), py::arg("y"), py::arg("u"), py::arg("v"), py::arg("t") = py::none(), py::kw_only(),
              py::arg("z") = py::none(), py::arg("out_of_domain") = "clamp")
-        .def_property_readonly("x", [](const GridCurrentField& f) { return to_numpy_vector(f.x()); })
-        .def_property_readonly("y", [](const GridCurrentField& f) { return to_numpy_vector(f.y()); })
-        .def_property_readonly("z", [](const GridCurrentField& f) { return to_numpy_vector(f.z()); })
-        .def_property_readonly("t", [](const GridCurrentField& f) { return to_numpy_vector(f.t()); });
+        .def_property_readonly("x", [](const GridCurrentField& f) { return to_numpy_vector(f.x()); },
+                               "The grid's x axis (m east)")
+        .def_property_readonly("y", [](const GridCurrentField& f) { return to_numpy_vector(f.y()); },
+                               "The grid's y axis (m north)")
+        .def_property_readonly("z", [](const GridCurrentField& f) { return to_numpy_vector(f.z()); },
+                               "The grid's depth levels (m; empty: one level)")
+        .def_property_readonly("t", [](const GridCurrentField& f) { return to_numpy_vector(f.t()); },
+                               "The grid's times (s; empty: steady)");
 
     py::class_<CurvilinearCurrentField, CurrentField, std::shared_ptr<CurvilinearCurrentField>>(
         m, "CurvilinearCurrentField",
@@ -236,8 +243,12 @@ void bind_current(py::module_& m) {
                 return to_numpy(out);
             },
             py::arg("points"), "Fractional grid positions (i + a, j + b) of points (m,2|3); NaN outside every cell")
-        .def_property_readonly("px", [](const CurvilinearCurrentField& f) { return to_numpy(f.px()); })
-        .def_property_readonly("py", [](const CurvilinearCurrentField& f) { return to_numpy(f.py()); })
-        .def_property_readonly("z", [](const CurvilinearCurrentField& f) { return to_numpy_vector(f.z()); })
-        .def_property_readonly("t", [](const CurvilinearCurrentField& f) { return to_numpy_vector(f.t()); });
+        .def_property_readonly("px", [](const CurvilinearCurrentField& f) { return to_numpy(f.px()); },
+                               "The grid points' x, (ny, nx) in m east")
+        .def_property_readonly("py", [](const CurvilinearCurrentField& f) { return to_numpy(f.py()); },
+                               "The grid points' y, (ny, nx) in m north")
+        .def_property_readonly("z", [](const CurvilinearCurrentField& f) { return to_numpy_vector(f.z()); },
+                               "The depth levels (m; empty: one level)")
+        .def_property_readonly("t", [](const CurvilinearCurrentField& f) { return to_numpy_vector(f.t()); },
+                               "The times (s; empty: steady)");
 }

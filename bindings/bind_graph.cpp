@@ -79,11 +79,14 @@ void bind_graph(py::module_& m) {
             py::kw_only(), py::arg("k_nearest") = d.k_nearest,
             "Seeded random nodes in [0, extent]; each joined to its k nearest, then components joined by their "
             "shortest bridges until connected")
-        .def_property_readonly("n_nodes", &OperatingGraph::n_nodes)
-        .def_property_readonly("n_edges", &OperatingGraph::n_edges)
-        .def_property_readonly("positions", [](const OperatingGraph& g) { return to_numpy(g.positions()); })
-        .def_property_readonly("edges", [](const OperatingGraph& g) { return index_pairs_to_numpy(g.edges()); })
-        .def_property_readonly("scores", [](const OperatingGraph& g) { return to_numpy_vector(g.scores()); })
+        .def_property_readonly("n_nodes", &OperatingGraph::n_nodes, "The number of nodes (waypoints)")
+        .def_property_readonly("n_edges", &OperatingGraph::n_edges, "The number of edges (each flown either way)")
+        .def_property_readonly("positions", [](const OperatingGraph& g) { return to_numpy(g.positions()); },
+                               "The nodes' positions, (n, 3) in m (x east, y north, z depth)")
+        .def_property_readonly("edges", [](const OperatingGraph& g) { return index_pairs_to_numpy(g.edges()); },
+                               "The edges, (m, 2) node pairs")
+        .def_property_readonly("scores", [](const OperatingGraph& g) { return to_numpy_vector(g.scores()); },
+                               "The nodes' scores (what a route collects)")
         .def("neighbors", [](const OperatingGraph& g, py::object node) { return g.neighbors(node_of(node, "node")); },
              py::arg("node"))
         .def("edge_index", [](const OperatingGraph& g, py::object a, py::object b) {

@@ -10,21 +10,31 @@ using namespace auvplan::glue;
 
 void bind_kinematics(py::module_& m) {
     py::class_<PathStates>(m, "PathStates", "Per-sample state along a path (arrays, SI)")
-        .def_property_readonly("time", [](const PathStates& s) { return to_numpy_vector(s.time); })
-        .def_property_readonly("position", [](const PathStates& s) { return to_numpy(s.position); })
-        .def_property_readonly("yaw", [](const PathStates& s) { return to_numpy_vector(s.yaw); })
-        .def_property_readonly("pitch", [](const PathStates& s) { return to_numpy_vector(s.pitch); })
-        .def_property_readonly("yaw_rate", [](const PathStates& s) { return to_numpy_vector(s.yaw_rate); })
-        .def_property_readonly("ground_velocity", [](const PathStates& s) { return to_numpy(s.ground_velocity); })
-        .def_property_readonly("water_velocity", [](const PathStates& s) { return to_numpy(s.water_velocity); })
-        .def_property_readonly("current", [](const PathStates& s) { return to_numpy(s.current); });
+        .def_property_readonly("time", [](const PathStates& s) { return to_numpy_vector(s.time); },
+                               "Time at each sample since the leg began (s)")
+        .def_property_readonly("position", [](const PathStates& s) { return to_numpy(s.position); },
+                               "Each sample's position, (n, 3) in m")
+        .def_property_readonly("yaw", [](const PathStates& s) { return to_numpy_vector(s.yaw); },
+                               "Heading at each sample (rad)")
+        .def_property_readonly("pitch", [](const PathStates& s) { return to_numpy_vector(s.pitch); },
+                               "Pitch at each sample (rad)")
+        .def_property_readonly("yaw_rate", [](const PathStates& s) { return to_numpy_vector(s.yaw_rate); },
+                               "Yaw rate at each sample (rad/s)")
+        .def_property_readonly("ground_velocity", [](const PathStates& s) { return to_numpy(s.ground_velocity); },
+                               "Velocity over ground at each sample, (n, 3) in m/s")
+        .def_property_readonly("water_velocity", [](const PathStates& s) { return to_numpy(s.water_velocity); },
+                               "Velocity through the water at each sample, (n, 3) in m/s")
+        .def_property_readonly("current", [](const PathStates& s) { return to_numpy(s.current); },
+                               "The current at each sample, (n, 2) in m/s");
 
     py::class_<PathCost>(m, "PathCost", "Time, length, cost and violations of a path")
-        .def_readonly("travel_time", &PathCost::travel_time)
-        .def_readonly("length", &PathCost::length)
-        .def_readonly("cost", &PathCost::cost)
-        .def_readonly("feasible", &PathCost::feasible)
-        .def_property_readonly("violations", [](const PathCost& e) { return violations_dict(e.violations); })
+        .def_readonly("travel_time", &PathCost::travel_time,
+                      "The path's time T_p (s; inf: the current cannot be beaten somewhere)")
+        .def_readonly("length", &PathCost::length, "The path's length (m)")
+        .def_readonly("cost", &PathCost::cost, "The cost: travel time plus the weighted violations (s)")
+        .def_readonly("feasible", &PathCost::feasible, "True when no constraint is violated")
+        .def_property_readonly("violations", [](const PathCost& e) { return violations_dict(e.violations); },
+                               "Each constraint's violation (surge, sway, pitch, yaw_rate, crab, current)")
         .def_property_readonly("no_data_at", [](const PathCost& e) { return to_numpy_vector(Eigen::VectorXd(e.no_data_at)); },
                                "The first point (3,) where the path has no water or no data; NaN when none")
         .def_readonly("no_data_time", &PathCost::no_data_time, "When the path reaches no_data_at (s); NaN when never")
@@ -34,7 +44,7 @@ void bind_kinematics(py::module_& m) {
         });
 
     py::class_<PathEvaluation, PathCost>(m, "PathEvaluation", "A path's PathCost with its per-sample states")
-        .def_readonly("states", &PathEvaluation::states)
+        .def_readonly("states", &PathEvaluation::states, "The per-sample states (PathStates)")
         .def("__repr__", [](const PathEvaluation& e) {
             return "PathEvaluation(travel_time=" + std::to_string(e.travel_time) + ", length=" +
                    std::to_string(e.length) + ", cost=" + std::to_string(e.cost) +
@@ -45,14 +55,16 @@ void bind_kinematics(py::module_& m) {
         .def(py::init<>())
         .def_property(
             "cost_model", [](const PathCostOptions& o) { return to_string(o.model); },
-            [](PathCostOptions& o, const std::string& name) { o.model = cost_model_from_string(name); })
-        .def_readwrite("start_time", &PathCostOptions::start_time)
-        .def_readwrite("weight_surge", &PathCostOptions::weight_surge)
-        .def_readwrite("weight_sway", &PathCostOptions::weight_sway)
-        .def_readwrite("weight_pitch", &PathCostOptions::weight_pitch)
-        .def_readwrite("weight_yaw_rate", &PathCostOptions::weight_yaw_rate)
-        .def_readwrite("weight_crab", &PathCostOptions::weight_crab)
-        .def_readwrite("weight_current", &PathCostOptions::weight_current);
+            [](PathCostOptions& o, const std::string& name) { o.model = cost_model_from_string(name); }, "'physical' or 'paper' (docs/model.md)")
+        .def_readwrite("start_time", &PathCostOptions::start_time,
+                       "Mission time at the path's start (s): where a time-varying field is read")
+        .def_readwrite("weight_surge", &PathCostOptions::weight_surge, "Penalty weight of the surge speed violation")
+        .def_readwrite("weight_sway", &PathCostOptions::weight_sway, "Penalty weight of the sway speed violation")
+        .def_readwrite("weight_pitch", &PathCostOptions::weight_pitch, "Penalty weight of the pitch violation")
+        .def_readwrite("weight_yaw_rate", &PathCostOptions::weight_yaw_rate, "Penalty weight of the yaw rate violation")
+        .def_readwrite("weight_crab", &PathCostOptions::weight_crab, "Penalty weight of the crab angle violation")
+        .def_readwrite("weight_current", &PathCostOptions::weight_current,
+                       "Penalty weight of the current shortfall (a current the vehicle cannot beat)");
 
     const PathCostOptions d;
     m.def(

@@ -59,7 +59,8 @@ void bind_mission(py::module_& m) {
             "policy", [](const MissionOptions& o) { return to_string(o.policy); },
             [](MissionOptions& o, const std::string& name) { o.policy = reroute_policy_from_string(name); },
             "The re-routing policy: 'paper' (re-route when a leg ran late), 'reserve' or 'robust' (docs/mission.md)")
-        .def_readwrite("reserve", &MissionOptions::reserve, "reserve policy: seconds kept back from every plan's budget (default 300)")
+        .def_readwrite("reserve", &MissionOptions::reserve,
+                       "reserve policy: seconds kept back from every plan's budget (default 300)")
         .def_readwrite("early_gain", &MissionOptions::early_gain,
                        "reserve policy: re-plan when legs came in early by at least this many seconds in total "
                        "(default 300)")
@@ -123,7 +124,8 @@ void bind_mission(py::module_& m) {
         .def_readonly("route_time", &MissionReport::route_time, "The time flown, the legs' sum (s)")
         .def_readonly("remaining_time", &MissionReport::remaining_time,
                       "The battery left (s): battery_time - route_time (- compute_time when charged)")
-        .def_readonly("route_compute_time", &MissionReport::route_compute_time, "Route planning wall time, first plan and re-plans (s)")
+        .def_readonly("route_compute_time", &MissionReport::route_compute_time,
+                      "Route planning wall time, first plan and re-plans (s)")
         .def_readonly("path_compute_time", &MissionReport::path_compute_time, "Local path planning wall time (s)")
         .def_readonly("compute_time", &MissionReport::compute_time, "Both planners' wall time (s)")
         .def_readonly("mission_cost", &MissionReport::mission_cost, "Eq. 8 on the flown time plus the compute time")
@@ -154,11 +156,11 @@ void bind_mission(py::module_& m) {
         .def_property_readonly("current_node", [](const MissionSupervisor& s) {
             const InUse use(&s, "MissionSupervisor.current_node");
             return s.current_node();
-        })
+        }, "The node the vehicle is at")
         .def_property_readonly("planned_route", [](const MissionSupervisor& s) {
             const InUse use(&s, "MissionSupervisor.planned_route");
             return s.planned_route();
-        })
+        }, "The route it follows from there on")
         .def("plan_next_leg", [](MissionSupervisor& s) {
             const InUse use(&s, "MissionSupervisor.plan_next_leg");
             py::gil_scoped_release release;

@@ -42,10 +42,11 @@ void bind_obstacles(py::module_& m) {
                 return to_numpy_vector(out);
             },
             py::arg("points"), "Seabed depth (m, positive down) at points (m,2|3); NaN where unknown")
-        .def_property_readonly("resolution", &Bathymetry::resolution)
-        .def_property_readonly("px", [](const Bathymetry& b) { return to_numpy(b.px()); })
-        .def_property_readonly("py", [](const Bathymetry& b) { return to_numpy(b.py()); })
-        .def_property_readonly("depths", [](const Bathymetry& b) { return to_numpy(b.depths()); });
+        .def_property_readonly("resolution", &Bathymetry::resolution, "The grid spacing (m)")
+        .def_property_readonly("px", [](const Bathymetry& b) { return to_numpy(b.px()); }, "The grid's x axis (m east)")
+        .def_property_readonly("py", [](const Bathymetry& b) { return to_numpy(b.py()); },
+                               "The grid's y axis (m north)")
+        .def_property_readonly("depths", [](const Bathymetry& b) { return to_numpy(b.depths()); }, "The seabed depth at each grid point, (ny, nx) in m, positive down (land: negative; NaN: no data)");
 
     py::class_<NoGoZone>(m, "NoGoZone",
                          "A forbidden polygon area: rings (each (n,2) in metres; outer boundaries and holes, even-odd), "
@@ -66,10 +67,10 @@ void bind_obstacles(py::module_& m) {
                                    py::list out;
                                    for (const auto& r : z.rings) out.append(to_numpy(r));
                                    return out;
-                               })
-        .def_readonly("min_depth", &NoGoZone::min_depth)
-        .def_readonly("max_depth", &NoGoZone::max_depth)
-        .def_readonly("name", &NoGoZone::name)
+                               }, "The polygon's rings (filled by the even-odd rule), each (k, 2) in m")
+        .def_readonly("min_depth", &NoGoZone::min_depth, "The zone forbids depths from here (m; 0: from the surface)")
+        .def_readonly("max_depth", &NoGoZone::max_depth, "... to here (m; inf: to the seabed)")
+        .def_readonly("name", &NoGoZone::name, "The zone's name")
         .def("__repr__", [](const NoGoZone& z) {
             return "NoGoZone(name='" + z.name + "', rings=" + std::to_string(z.rings.size()) + ", depths " +
                    std::to_string(z.min_depth) + " .. " + std::to_string(z.max_depth) + " m)";
@@ -101,10 +102,10 @@ void bind_obstacles(py::module_& m) {
             "segment_blocked",
             [](const Obstacles& o, py::handle a, py::handle b) { return o.segment_blocked(point3(a, "a"), point3(b, "b")); },
             py::arg("a"), py::arg("b"), "True when some point of the straight segment a -> b (3,) is forbidden")
-        .def_property_readonly("zones", &Obstacles::zones)
-        .def_property_readonly("bathymetry", &Obstacles::seabed)
-        .def_property_readonly("min_altitude", &Obstacles::min_altitude)
-        .def_property_readonly("max_depth", &Obstacles::max_depth);
+        .def_property_readonly("zones", &Obstacles::zones, "The no-go zones (NoGoZone)")
+        .def_property_readonly("bathymetry", &Obstacles::seabed, "The seabed (Bathymetry), or None")
+        .def_property_readonly("min_altitude", &Obstacles::min_altitude, "The least height above the seabed (m)")
+        .def_property_readonly("max_depth", &Obstacles::max_depth, "The deepest operating depth (m; 0: no limit)");
 
     py::class_<ObstructedField, CurrentField, std::shared_ptr<ObstructedField>>(
         m, "ObstructedField",
@@ -114,7 +115,7 @@ void bind_obstacles(py::module_& m) {
                  return std::make_shared<ObstructedField>(std::move(field), std::move(obstacles));
              }),
              py::arg("field"), py::arg("obstacles"))
-        .def_property_readonly("field", [](const ObstructedField& f) { return std::const_pointer_cast<CurrentField>(f.field()); })
+        .def_property_readonly("field", [](const ObstructedField& f) { return std::const_pointer_cast<CurrentField>(f.field()); }, "The current field inside the water")
         .def_property_readonly("obstacles",
-                               [](const ObstructedField& f) { return std::const_pointer_cast<Obstacles>(f.obstacles()); });
+                               [](const ObstructedField& f) { return std::const_pointer_cast<Obstacles>(f.obstacles()); }, "The obstacles (Obstacles)");
 }

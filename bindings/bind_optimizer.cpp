@@ -55,15 +55,23 @@ IterationCallback callback_from(py::object cb) {
 
 void bind_optimizer(py::module_& m) {
     py::class_<IterationLog>(m, "IterationLog", "Per-iteration log: arrays of equal length")
-        .def_property_readonly("iteration", [](const IterationLog& l) { return integers(l.iteration); })
-        .def_property_readonly("evaluations", [](const IterationLog& l) { return integers(l.evaluations); })
-        .def_property_readonly("best", [](const IterationLog& l) { return doubles(l.best); })
-        .def_property_readonly("best_violation", [](const IterationLog& l) { return doubles(l.best_violation); })
-        .def_property_readonly("mean", [](const IterationLog& l) { return doubles(l.mean); })
-        .def_property_readonly("q25", [](const IterationLog& l) { return doubles(l.q25); })
-        .def_property_readonly("median", [](const IterationLog& l) { return doubles(l.median); })
-        .def_property_readonly("q75", [](const IterationLog& l) { return doubles(l.q75); })
-        .def_property_readonly("worst", [](const IterationLog& l) { return doubles(l.worst); })
+        .def_property_readonly("iteration", [](const IterationLog& l) { return integers(l.iteration); },
+                               "Iteration numbers")
+        .def_property_readonly("evaluations", [](const IterationLog& l) { return integers(l.evaluations); },
+                               "Cumulative evaluations at each iteration")
+        .def_property_readonly("best", [](const IterationLog& l) { return doubles(l.best); }, "The best cost so far")
+        .def_property_readonly("best_violation", [](const IterationLog& l) { return doubles(l.best_violation); },
+                               "The best point's violation")
+        .def_property_readonly("mean", [](const IterationLog& l) { return doubles(l.mean); },
+                               "The population's mean cost")
+        .def_property_readonly("q25", [](const IterationLog& l) { return doubles(l.q25); },
+                               "The population's 25th percentile cost")
+        .def_property_readonly("median", [](const IterationLog& l) { return doubles(l.median); },
+                               "The population's median cost")
+        .def_property_readonly("q75", [](const IterationLog& l) { return doubles(l.q75); },
+                               "The population's 75th percentile cost")
+        .def_property_readonly("worst", [](const IterationLog& l) { return doubles(l.worst); },
+                               "The population's worst cost")
         .def_property_readonly("best_x",
                                [](const IterationLog& l) {
                                    const Eigen::Index d = l.best_x.empty() ? 0 : l.best_x.front().size();
@@ -115,42 +123,44 @@ void bind_optimizer(py::module_& m) {
     // live here and in the C++ structs only.
     py::class_<FireflyOptions>(m, "FireflyOptions")
         .def(py::init<>())
-        .def_readwrite("seed", &FireflyOptions::seed)
-        .def_readwrite("population", &FireflyOptions::population)
-        .def_readwrite("iterations", &FireflyOptions::iterations)
-        .def_readwrite("beta0", &FireflyOptions::beta0)
-        .def_readwrite("gamma", &FireflyOptions::gamma)
-        .def_readwrite("alpha0", &FireflyOptions::alpha0)
-        .def_readwrite("kappa", &FireflyOptions::kappa)
-        .def_readwrite("time_limit", &FireflyOptions::time_limit)
-        .def_readwrite("max_evaluations", &FireflyOptions::max_evaluations)
+        .def_readwrite("seed", &FireflyOptions::seed, "The random seed")
+        .def_readwrite("population", &FireflyOptions::population, "Fireflies")
+        .def_readwrite("iterations", &FireflyOptions::iterations, "Generations")
+        .def_readwrite("beta0", &FireflyOptions::beta0, "Attractiveness at distance 0")
+        .def_readwrite("gamma", &FireflyOptions::gamma, "Light absorption: beta = beta0 exp(-gamma r^2), r in [0, 1]")
+        .def_readwrite("alpha0", &FireflyOptions::alpha0, "Initial random step, as a fraction of each bound's width")
+        .def_readwrite("kappa", &FireflyOptions::kappa, "Damping of the random step: alpha_t = alpha0 kappa^t")
+        .def_readwrite("time_limit", &FireflyOptions::time_limit, "Wall time limit (s; inf: none)")
+        .def_readwrite("max_evaluations", &FireflyOptions::max_evaluations,
+                       "Evaluation limit (0: population x (iterations + 1))")
         .def_property(
             "initial_population", [](const FireflyOptions& o) { return to_numpy(o.initial_population); },
-            [](FireflyOptions& o, py::object v) { o.initial_population = to_matrix(v, "initial_population", -1); })
+            [](FireflyOptions& o, py::object v) { o.initial_population = to_matrix(v, "initial_population", -1); }, "Optional (k, dimension) rows used as the first k fireflies")
         .def_property(
             "callback", [](const FireflyOptions&) { return py::none(); },
-            [](FireflyOptions& o, py::object v) { o.callback = callback_from(v); });
+            [](FireflyOptions& o, py::object v) { o.callback = callback_from(v); }, "Called with the log after each iteration; returning False stops the run");
 
     py::class_<NloptOptions>(m, "NloptOptions")
         .def(py::init<>())
-        .def_readwrite("seed", &NloptOptions::seed)
-        .def_readwrite("max_evaluations", &NloptOptions::max_evaluations)
-        .def_readwrite("time_limit", &NloptOptions::time_limit)
-        .def_readwrite("xtol_rel", &NloptOptions::xtol_rel)
-        .def_readwrite("ftol_rel", &NloptOptions::ftol_rel)
-        .def_readwrite("population", &NloptOptions::population)
-        .def_readwrite("log_interval", &NloptOptions::log_interval)
+        .def_readwrite("seed", &NloptOptions::seed, "The random seed (NLopt's and the start point's)")
+        .def_readwrite("max_evaluations", &NloptOptions::max_evaluations, "Evaluation limit")
+        .def_readwrite("time_limit", &NloptOptions::time_limit, "Wall time limit (s; inf: none)")
+        .def_readwrite("xtol_rel", &NloptOptions::xtol_rel, "Relative tolerance on x (0: off)")
+        .def_readwrite("ftol_rel", &NloptOptions::ftol_rel, "Relative tolerance on the cost (0: off)")
+        .def_readwrite("population", &NloptOptions::population,
+                       "Population of the algorithms that have one (0: NLopt's default)")
+        .def_readwrite("log_interval", &NloptOptions::log_interval, "Evaluations per log entry (0: 100)")
         .def_property(
             "initial_point", [](const NloptOptions& o) { return to_numpy_vector(o.initial_point); },
-            [](NloptOptions& o, py::object v) { o.initial_point = to_vector(v, "initial_point"); })
+            [](NloptOptions& o, py::object v) { o.initial_point = to_vector(v, "initial_point"); }, "Start point (empty: uniform in the bounds from the seed)")
         .def_property(
             "callback", [](const NloptOptions&) { return py::none(); },
-            [](NloptOptions& o, py::object v) { o.callback = callback_from(v); });
+            [](NloptOptions& o, py::object v) { o.callback = callback_from(v); }, "Called with the log after each entry; returning False stops the run");
 
     py::class_<SolverSettings>(m, "SolverSettings")
         .def(py::init<>())
-        .def_readwrite("foa", &SolverSettings::foa)
-        .def_readwrite("nlopt", &SolverSettings::nlopt);
+        .def_readwrite("foa", &SolverSettings::foa, "The FOA's options (FireflyOptions)")
+        .def_readwrite("nlopt", &SolverSettings::nlopt, "The NLopt solvers' options (NloptOptions)");
 
     m.def(
         "_minimize",

@@ -9,11 +9,12 @@ using namespace auvplan::glue;
 
 void bind_reference_planner(py::module_& m) {
     py::class_<ReferencePath>(m, "ReferencePath", "A near time-optimal leg from the lattice reference planner")
-        .def_readonly("reachable", &ReferencePath::reachable)
-        .def_readonly("message", &ReferencePath::message)
-        .def_property_readonly("points", [](const ReferencePath& r) { return to_numpy(r.points); })
-        .def_readonly("travel_time", &ReferencePath::travel_time)
-        .def_readonly("lattice_nodes", &ReferencePath::lattice_nodes)
+        .def_readonly("reachable", &ReferencePath::reachable, "True when the lattice found a path")
+        .def_readonly("message", &ReferencePath::message, "Why, when not reachable")
+        .def_property_readonly("points", [](const ReferencePath& r) { return to_numpy(r.points); },
+                               "The path's vertices, (n, 3) in m")
+        .def_readonly("travel_time", &ReferencePath::travel_time, "The path's time (s)")
+        .def_readonly("lattice_nodes", &ReferencePath::lattice_nodes, "Lattice nodes searched")
         .def("__repr__", [](const ReferencePath& r) {
             return "ReferencePath(reachable=" + std::string(r.reachable ? "True" : "False") +
                    ", travel_time=" + std::to_string(r.travel_time) + ", points=" + std::to_string(r.points.rows()) + ")";
@@ -23,13 +24,20 @@ void bind_reference_planner(py::module_& m) {
                                         "The lattice reference planner's grid, stencil, window, start time, sampling, "
                                         "relaxation sweeps and clearance")
         .def(py::init<>())
-        .def_readwrite("grid_cells", &ReferencePlannerOptions::grid_cells)
-        .def_readwrite("stencil_radius", &ReferencePlannerOptions::stencil_radius)
-        .def_readwrite("window_margin", &ReferencePlannerOptions::window_margin)
-        .def_readwrite("start_time", &ReferencePlannerOptions::start_time)
-        .def_readwrite("samples_per_move", &ReferencePlannerOptions::samples_per_move)
-        .def_readwrite("relax_sweeps", &ReferencePlannerOptions::relax_sweeps)
-        .def_readwrite("clearance", &ReferencePlannerOptions::clearance);
+        .def_readwrite("grid_cells", &ReferencePlannerOptions::grid_cells,
+                       "Lattice cells along the longer side of the window")
+        .def_readwrite("stencil_radius", &ReferencePlannerOptions::stencil_radius,
+                       "Move stencil radius (2: 16 headings, 3: 32, 4: 48, 5: 80)")
+        .def_readwrite("window_margin", &ReferencePlannerOptions::window_margin,
+                       "The window grows the start-goal box by this times the leg length on every side")
+        .def_readwrite("start_time", &ReferencePlannerOptions::start_time,
+                       "Time at the start (s): where a time-varying field is read")
+        .def_readwrite("samples_per_move", &ReferencePlannerOptions::samples_per_move,
+                       "Segments per lattice move at which the current is read")
+        .def_readwrite("relax_sweeps", &ReferencePlannerOptions::relax_sweeps,
+                       "Sweeps of the off-lattice relaxation of the path's vertices")
+        .def_readwrite("clearance", &ReferencePlannerOptions::clearance,
+                       "How far the path keeps from obstacles and land (m; 0: none)");
 
     const ReferencePlannerOptions d;
     m.def(

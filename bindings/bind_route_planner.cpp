@@ -28,7 +28,8 @@ void bind_route_planner(py::module_& m) {
             "edge_times", [](const RouteRequest& r) { return to_numpy(r.edge_times); },
             [](RouteRequest& r, py::object v) { r.edge_times = to_matrix(v, "edge_times", 2); },
             "(m, 2) expected times t_ij of every edge, each direction (s)")
-        .def_readwrite("removed_edges", &RouteRequest::removed_edges, "Edge indices that may not be used (already flown)")
+        .def_readwrite("removed_edges", &RouteRequest::removed_edges,
+                       "Edge indices that may not be used (already flown)")
         .def_readwrite("collected", &RouteRequest::collected, "Nodes whose scores were already collected");
 
     py::class_<RoutePlannerOptions>(m, "RoutePlannerOptions",
@@ -41,10 +42,14 @@ void bind_route_planner(py::module_& m) {
             "objective", [](const RoutePlannerOptions& o) { return to_string(o.objective); },
             [](RoutePlannerOptions& o, const std::string& name) { o.objective = route_objective_from_string(name); },
             "'score' (the most node score), 'score_fill' (then the battery filled) or 'time_fit' (eq. 8)")
-        .def_readwrite("settings", &RoutePlannerOptions::settings, "The optimisers' settings (seed, FOA population, time limit, ...)")
-        .def_readwrite("memetic_iterations", &RoutePlannerOptions::memetic_iterations, "'foa+ls': FOA generations, each decoded route improved")
-        .def_readwrite("local_search_rounds", &RoutePlannerOptions::local_search_rounds, "'foa+ls': local search passes per decoded route")
-        .def_readwrite("kicks", &RoutePlannerOptions::kicks, "'foa+ls': iterated local search kicks, shared by the chains")
+        .def_readwrite("settings", &RoutePlannerOptions::settings,
+                       "The optimisers' settings (seed, FOA population, time limit, ...)")
+        .def_readwrite("memetic_iterations", &RoutePlannerOptions::memetic_iterations,
+                       "'foa+ls': FOA generations, each decoded route improved")
+        .def_readwrite("local_search_rounds", &RoutePlannerOptions::local_search_rounds,
+                       "'foa+ls': local search passes per decoded route")
+        .def_readwrite("kicks", &RoutePlannerOptions::kicks,
+                       "'foa+ls': iterated local search kicks, shared by the chains")
         .def_readwrite("restarts", &RoutePlannerOptions::restarts,
                        "'foa+ls': further chains, each from the fastest route through a node drawn by the seed")
         .def_readwrite("threads", &RoutePlannerOptions::threads, "Workers that run the chains, one core each");
@@ -59,7 +64,8 @@ void bind_route_planner(py::module_& m) {
         });
 
     py::class_<Route>(m, "Route", "A planned route: a walk from start to target within the budget")
-        .def_property_readonly("status", [](const Route& r) { return to_string(r.status); }, "'feasible' or 'infeasible'")
+        .def_property_readonly("status", [](const Route& r) { return to_string(r.status); },
+                               "'feasible' or 'infeasible'")
         .def_readonly("message", &Route::message, "Why no route was found, when infeasible")
         .def_readonly("nodes", &Route::nodes, "The walk, start first and target last")
         .def_property_readonly("expected_leg_times", [](const Route& r) { return doubles(r.expected_leg_times); },
@@ -109,9 +115,9 @@ void bind_route_planner(py::module_& m) {
 
     py::class_<DroppedEdge>(m, "DroppedEdge", "An edge direction that cannot be flown, and why.")
         .def_readonly("edge", &DroppedEdge::edge, "index into graph.edges")
-        .def_readonly("from_node", &DroppedEdge::from_node)
-        .def_readonly("to_node", &DroppedEdge::to_node)
-        .def_readonly("reason", &DroppedEdge::reason)
+        .def_readonly("from_node", &DroppedEdge::from_node, "The node the direction leaves")
+        .def_readonly("to_node", &DroppedEdge::to_node, "The node it reaches")
+        .def_readonly("reason", &DroppedEdge::reason, "Why it cannot be flown")
         .def("__repr__", [](const DroppedEdge& d) {
             return "DroppedEdge(edge=" + std::to_string(d.edge) + ", " + std::to_string(d.from_node) + " -> " +
                    std::to_string(d.to_node) + ": " + d.reason + ")";

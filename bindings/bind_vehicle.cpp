@@ -28,12 +28,12 @@ void bind_vehicle(py::module_& m) {
         .def_static("paper", &Vehicle::paper, "5.5 kn, surge 5.25 kn, sway ±0.97 kn, pitch 20°, yaw rate ±17 °/s")
         .def_static("unconstrained", [](py::object speed) { return Vehicle::unconstrained(to_double(speed, "speed")); },
                     py::arg("speed"), "A vehicle with the given speed and no limits")
-        .def_readonly("speed", &Vehicle::speed)
-        .def_readonly("surge_max", &Vehicle::surge_max)
-        .def_readonly("sway_max", &Vehicle::sway_max)
-        .def_readonly("pitch_max", &Vehicle::pitch_max)
-        .def_readonly("yaw_rate_max", &Vehicle::yaw_rate_max)
-        .def_readonly("crab_angle_max", &Vehicle::crab_angle_max)
+        .def_readonly("speed", &Vehicle::speed, "Speed through the water (m/s)")
+        .def_readonly("surge_max", &Vehicle::surge_max, "Largest surge speed (m/s)")
+        .def_readonly("sway_max", &Vehicle::sway_max, "Largest sway speed (m/s)")
+        .def_readonly("pitch_max", &Vehicle::pitch_max, "Largest pitch (rad)")
+        .def_readonly("yaw_rate_max", &Vehicle::yaw_rate_max, "Largest yaw rate (rad/s)")
+        .def_readonly("crab_angle_max", &Vehicle::crab_angle_max, "Largest crab angle (rad)")
         .def("__repr__", [](const Vehicle& v) {
             return "Vehicle(speed=" + std::to_string(v.speed) + ", surge_max=" + std::to_string(v.surge_max) +
                    ", sway_max=" + std::to_string(v.sway_max) + ", pitch_max=" + std::to_string(v.pitch_max) +

@@ -58,3 +58,11 @@ def test_python_signatures_show_types_not_quoted_strings(name, f):
     assert "\"'" not in str(inspect.signature(f)) and "'\"" not in str(inspect.signature(f)), name
     inspect.signature(f, eval_str=True)  # every annotation names a real type
     assert (f.__doc__ or "").strip(), f"{name} has no docstring"
+
+
+@pytest.mark.parametrize("cls", CLASSES, ids=[c.__name__ for c in CLASSES])
+def test_every_public_class_property_and_method_has_a_docstring(cls):
+    assert (cls.__doc__ or "").strip(), f"{cls.__name__} has no docstring"
+    undocumented = [name for name, member in vars(cls).items()
+                    if not name.startswith("_") and not (getattr(member, "__doc__", None) or "").strip()]
+    assert not undocumented, f"{cls.__name__}: {undocumented}"

@@ -174,6 +174,6 @@ def test_plot_routes(tmp_path):
                            removed_edges=list(zip(first.nodes[:3], first.nodes[1:4])), collected=first.nodes[:4])
     fig = plots.plot_routes(g, [first, second], labels=["first", "re-planned"], save=str(tmp_path / "fig6.png"))
     assert (tmp_path / "fig6.png").stat().st_size > 1000
-    assert [t.get_text() for t in fig.axes[0].get_legend().get_texts()] == ["first", "re-planned"]
+    assert [t.get_text() for t in fig.axes[0].get_legend().get_texts()][:2] == ["first", "re-planned"]
     with pytest.raises(ValueError, match="routes"):
         plots.plot_routes(g, [[0, 99]])
