@@ -12,7 +12,9 @@ BUILD ?= build/cpp
 JOBS ?= $(shell nproc)
 DEB_PACKAGES := g++ libeigen3-dev libnlopt-cxx-dev libgtest-dev
 BUILD_TOOLS := numpy "scikit-build-core>=0.10" "pybind11>=2.12" cmake ninja
-TEST_TOOLS := pytest hypothesis matplotlib "dask[distributed]" xarray pyproj scipy netCDF4
+TEST_TOOLS := pytest hypothesis matplotlib plotly "dask[distributed]" xarray pyproj scipy netCDF4
+# The mission map's browser test loads the page in headless Chromium.
+TEST_DEB_PACKAGES := chromium
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
 .PHONY: test deps venv cpp cpp-test sanitize tsan python python-test bench reproduce clean
@@ -37,7 +39,12 @@ $(VENV)/.build-tools: pyproject.toml
 	touch $@
 
 $(VENV)/.test-tools: $(VENV)/.build-tools
-	@echo "== installing the test tools (pytest, hypothesis, matplotlib, dask, xarray, pyproj, scipy, netCDF4)"
+	@missing=$$(for p in $(TEST_DEB_PACKAGES); do dpkg -s $$p >/dev/null 2>&1 || echo $$p; done); \
+	if [ -n "$$missing" ]; then \
+	  echo "== installing Debian packages for the tests: $$missing"; \
+	  $(SUDO) apt-get update -qq && DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get install -y -qq $$missing; \
+	fi
+	@echo "== installing the test tools (pytest, hypothesis, matplotlib, plotly, dask, xarray, pyproj, scipy, netCDF4)"
 	$(VENV)/bin/python -m pip install --progress-bar off $(TEST_TOOLS)
 	touch $@
 

@@ -3,7 +3,7 @@
 Everything is SI (m, s, m/s, rad) unless a name says otherwise; arrays are numpy.
 """
 
-from . import currents, export, obstacles, units, waypoints
+from . import currents, export, mission_map, obstacles, units, waypoints
 from ._core import (
     AuvplanError,
     BSpline,
@@ -123,6 +123,7 @@ __all__ = [
     "DroppedEdge",
     "export",
     "minimize",
+    "mission_map",
     "nlopt_algorithms",
     "plan_local_path",
     "plan_route",

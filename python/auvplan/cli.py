@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import importlib.util
 import json
 import sys
 from pathlib import Path
@@ -32,6 +33,9 @@ def _parser() -> argparse.ArgumentParser:
     m.add_argument("--out", type=Path, help="folder for report.json, legs.csv and mission.geojson (created; existing files are not "
                    "overwritten)")
     m.add_argument("--force", action="store_true", help="overwrite existing files in --out")
+    m.add_argument("--html", action="store_true",
+                   help="also write mission.html into --out: an interactive map of the field, the graph, the routes "
+                        "and the flown legs (needs plotly: pip install 'auvplan[plots]')")
     m.add_argument("--allow-outside", action="store_true",
                    help="let the scenario name files outside its own folder")
     r = sub.add_parser("reproduce", help="the paper's experiment: seeded missions, summary and figures",
@@ -100,12 +104,19 @@ def _mission(args: argparse.Namespace) -> int:
         print(f"auvplan mission: --seed {args.seed}: must be non-negative", file=sys.stderr)
         return 2
     target = None
+    if args.html and args.out is None:
+        print("auvplan mission: --html writes mission.html into --out; give --out DIR", file=sys.stderr)
+        return 2
+    if args.html and importlib.util.find_spec("plotly") is None:  # checked before the mission flies
+        print("auvplan mission: --html needs plotly: pip install 'auvplan[plots]'", file=sys.stderr)
+        return 2
     if args.out is not None and args.out.exists() and not args.out.is_dir():
         print(f"auvplan mission: --out {args.out}: is a file; --out names a folder", file=sys.stderr)
         return 2
     if args.out is not None:
         target = args.out / "report.json"
-        existing = [args.out / f for f in ("report.json", "legs.csv", "mission.geojson") if (args.out / f).exists()]
+        existing = [args.out / f for f in ("report.json", "legs.csv", "mission.geojson", "mission.html")
+                    if (args.out / f).exists()]
         if existing and not args.force:
             print(f"auvplan mission: {existing[0]} exists; choose another --out or pass --force", file=sys.stderr)
             return 2
@@ -117,7 +128,7 @@ def _mission(args: argparse.Namespace) -> int:
         scenario.seed = args.seed
     report = run_mission(scenario, seed=scenario.seed)
     frame = scenario.frame()
-    graph = scenario.graph() if frame is not None and target is not None else None
+    graph = scenario.graph() if target is not None and (frame is not None or args.html) else None
     names = scenario.node_names()  # waypoints by name wherever a node is shown
     print(legs_table(report, names))
     data = report_to_dict(report, names=names)
@@ -130,6 +141,12 @@ def _mission(args: argparse.Namespace) -> int:
             export.report_to_geojson(graph, report, frame, names=names, path=args.out / "mission.geojson",
                                      overwrite=True)
             written.append(args.out / "mission.geojson")
+        if args.html:
+            from .mission_map import mission_map
+
+            mission_map(graph, report, field=scenario.truth_field(), frame=frame, names=names,
+                        path=args.out / "mission.html", overwrite=True)
+            written.append(args.out / "mission.html")
         print("written: " + ", ".join(map(str, written)))
     else:
         print(json.dumps({k: v for k, v in data.items() if k not in ("legs", "reroutes")}, indent=2))

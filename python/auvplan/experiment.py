@@ -48,6 +48,8 @@ CAPTIONS = {
                           "(on the dashed line a leg took what the route planner expected).",
     "fig6_reroutes.png": "Fig. 6: the first route and the re-planned routes of the mission that re-routed most "
                          "(nodes numbered; triangles: where the vehicle re-planned).",
+    "mission_map.html": "Map: the mission of Fig. 6 as an interactive page (field, graph, routes, flown legs; hover "
+                        "for leg times).",
     "fig7_mission_time.png": "Fig. 7: the battery left at the target by each mission (T_tau - T_R; below zero: "
                              "the battery ran out), by mission seed, with the mean battery use.",
 }
@@ -177,6 +179,15 @@ def _figures(results: List[tuple], out: Path) -> List[str]:
     fig.savefig(out / "fig6_reroutes.png", dpi=150, bbox_inches="tight")
     names.append("fig6_reroutes.png")
     plt.close("all")
+    try:  # the same mission as an interactive page, where plotly is installed
+        from .mission_map import mission_map
+
+        mission_map(scenario.graph(), most, field=scenario.truth_field(), names=scenario.node_names(),
+                    title=f"Mission seed {scenario.seed} (the mission that re-routed most)",
+                    path=out / "mission_map.html", overwrite=True)
+        names.append("mission_map.html")
+    except ImportError:
+        pass
 
     # The margin is the point: the battery left at the target per mission (T_tau - T_R), on a
     # scale where tens of seconds show, with its zero line (below it: the battery ran out).
@@ -242,7 +253,7 @@ def reproduce(out: Path, missions: int = 25, seed: int = 0, progress: bool = Tru
     ]
     lines += [f"| {r['seed']} | {r['status']} | {len(set(r['visited']))} | {r['reroutes']} | {r['route_time']:.0f} | "
               f"{r['remaining_time']:.0f} |" for r in rows]
-    for n in names:
+    for n in (n for n in names if n.endswith(".png")):
         lines += ["", f"![{CAPTIONS[n].split(':')[0]}]({n})", "", f"*{CAPTIONS[n]}*"]
     lines += ["", "## Files", ""] + [f"- `{f}`: {what}" for f, what in FILES.items()]
     lines += [f"- `{n}`: {CAPTIONS[n].split(': ', 1)[1]}" for n in names] + [""]

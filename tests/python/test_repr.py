@@ -44,7 +44,7 @@ def test_mission_objects_print_their_identifying_values():
 
 
 def _public_functions():
-    for module in (ap, ap.export, ap.plots, ap.waypoints, ap.currents, ap.obstacles):
+    for module in (ap, ap.export, ap.plots, ap.waypoints, ap.currents, ap.obstacles, ap.mission_map):
         for name in getattr(module, "__all__", [n for n in dir(module) if not n.startswith("_")]):
             f = getattr(module, name)
             if inspect.isfunction(f) and f.__module__.startswith("auvplan"):
