@@ -90,3 +90,14 @@ def test_the_cli_writes_the_map_with_html_and_reproduce_writes_one(tmp_path, cap
     assert main(["reproduce", "--missions", "2", "--out", str(tmp_path / "paper"), "--no-progress"]) == 0
     assert (tmp_path / "paper" / "mission_map.html").stat().st_size > 100_000
     assert "- `mission_map.html`:" in (tmp_path / "paper" / "report.md").read_text()
+
+
+def test_a_geographic_mission_is_drawn_in_longitude_and_latitude(page):
+    scenario, report, _ = page
+    frame = ap.LocalFrame(44.0, -4.0)
+    html = mission_map(scenario.graph(), report, field=scenario.truth_field(), frame=frame)
+    assert "longitude (°)" in html.replace("\\u00b0", "°") and "latitude" in html
+    lon0, _ = frame.to_lonlat(*scenario.graph().positions[report.visited[0], :2])
+    assert f"{float(lon0):.6f}"[:8] in html  # the start, in degrees
+    with pytest.raises(ValueError, match="frame"):
+        mission_map(scenario.graph(), report, frame=(44.0, -4.0))
