@@ -17,7 +17,7 @@ TEST_TOOLS := pytest hypothesis matplotlib plotly "dask[distributed]" xarray pyp
 TEST_DEB_PACKAGES := chromium
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
-.PHONY: test deps venv cpp cpp-test sanitize tsan python python-test bench reproduce clean
+.PHONY: test deps venv cpp cpp-test sanitize tsan python python-test docs bench reproduce clean
 
 test: cpp-test python-test
 
@@ -87,6 +87,13 @@ python: deps venv
 
 python-test: python $(VENV)/.test-tools
 	$(VENV)/bin/python -m pytest -q
+
+# The API reference and the guides (docs/*.md through MyST, autodoc over the installed package) into
+# build/docs/index.html; any warning is an error (CI builds it).
+docs: python
+	$(VENV)/bin/python -m pip install --progress-bar off ".[docs]"
+	$(VENV)/bin/python -m sphinx -W --keep-going -q -b html docs build/docs
+	@echo "== the documentation is in build/docs/index.html"
 
 # The paper's experiment with the defaults, into a new time-stamped folder.
 reproduce: python
