@@ -164,7 +164,7 @@ def _figures(results: List[tuple], out: Path) -> List[str]:
         ax.legend()
     ax.set_xlabel(r"expected leg time $t_{ij}$ (s)")
     ax.set_ylabel(r"flown leg time $T_\wp$ (s)")
-    ax.set_title("Legs of all missions")
+    ax.set_title(f"Every leg of the {len(results)} missions (seeds {results[0][0].seed}-{results[-1][0].seed})")
     fig.savefig(out / "fig5_leg_times.png", dpi=150, bbox_inches="tight")
     names.append("fig5_leg_times.png")
     plt.close(fig)
