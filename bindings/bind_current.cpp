@@ -47,17 +47,6 @@ std::vector<Eigen::MatrixXd> snapshots(py::handle obj, const std::string& name, 
     return out;
 }
 
-/// A single point (x, y[, z]) is a one-row batch whose answer is one (u, v) pair: what a user
-/// asking about one place passes and expects back.
-bool one_point(py::handle points) {
-    return py::module_::import("numpy").attr("ndim")(points).cast<int>() == 1;
-}
-
-py::object as_batch(py::handle points) {
-    return one_point(points) ? py::module_::import("numpy").attr("reshape")(points, py::make_tuple(1, -1))
-                             : py::reinterpret_borrow<py::object>(points);
-}
-
 py::object answer(py::array_t<double> v, bool one) { return one ? v.attr("reshape")(2) : py::object(v); }
 
 py::object batch_velocity(const CurrentField& f, py::handle given, py::handle t) {

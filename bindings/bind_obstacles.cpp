@@ -35,13 +35,15 @@ void bind_obstacles(py::module_& m) {
              py::arg("x"), py::arg("y"), py::arg("depth"))
         .def(
             "depth",
-            [](const Bathymetry& b, py::handle points) {
-                const Eigen::MatrixXd p = to_matrix(points, "points", 2, 3);
+            [](const Bathymetry& b, py::handle given) -> py::object {
+                const Eigen::MatrixXd p = to_matrix(as_batch(given), "points", 2, 3);
                 Eigen::VectorXd out(p.rows());
                 for (Eigen::Index k = 0; k < p.rows(); ++k) out(k) = b.depth(p(k, 0), p(k, 1));
+                if (one_point(given)) return py::float_(out(0));
                 return to_numpy_vector(out);
             },
-            py::arg("points"), "Seabed depth (m, positive down) at points (m,2|3); NaN where unknown")
+            py::arg("points"), "Seabed depth (m, positive down) at points (m,2|3); NaN where unknown; a single point "
+                               "(x, y[, z]) gives one depth")
         .def_property_readonly("resolution", &Bathymetry::resolution, "The grid spacing (m)")
         .def_property_readonly("px", [](const Bathymetry& b) { return to_numpy(b.px()); }, "The grid's x axis (m east)")
         .def_property_readonly("py", [](const Bathymetry& b) { return to_numpy(b.py()); },
@@ -88,13 +90,14 @@ void bind_obstacles(py::module_& m) {
              py::arg("min_altitude") = 0.0, py::arg("max_depth") = std::numeric_limits<double>::infinity())
         .def(
             "blocked",
-            [](const Obstacles& o, py::handle points) {
-                const Eigen::MatrixXd p = to_matrix(points, "points", 3);
+            [](const Obstacles& o, py::handle given) -> py::object {
+                const Eigen::MatrixXd p = to_matrix(as_batch(given), "points", 3);
                 std::vector<bool> out(static_cast<std::size_t>(p.rows()));
                 for (Eigen::Index k = 0; k < p.rows(); ++k) out[static_cast<std::size_t>(k)] = o.blocked(p.row(k).transpose());
+                if (one_point(given)) return py::bool_(out[0]);
                 return py::array_t<bool>(py::cast(out));
             },
-            py::arg("points"), "Per point (m,3): True where it is forbidden")
+            py::arg("points"), "Per point (m,3): True where it is forbidden; a single point (3,) gives one answer")
         .def(
             "reason", [](const Obstacles& o, py::handle point) { return o.reason(point3(point, "point")); },
             py::arg("point"), "Why the point (3,) is forbidden, '' when it is not")

@@ -58,6 +58,18 @@ inline int to_int(py::handle obj, const std::string& name) {
     return static_cast<int>(v);
 }
 
+
+/// A single point (x, y[, z]) where a batch of points is taken: a user asking about one place
+/// passes one and expects one answer back. as_batch makes it a one-row batch.
+inline bool one_point(py::handle points) {
+    return py::module_::import("numpy").attr("ndim")(points).cast<int>() == 1;
+}
+
+inline py::object as_batch(py::handle points) {
+    return one_point(points) ? py::module_::import("numpy").attr("reshape")(points, py::make_tuple(1, -1))
+                             : py::reinterpret_borrow<py::object>(points);
+}
+
 /// A float64 array of the given number of dimensions.
 inline py::array_t<double> to_float_array(py::handle obj, const std::string& name) {
     if (obj.is_none()) bad(name, obj, "must be an array of numbers");

@@ -161,3 +161,12 @@ def test_a_single_point_gives_one_velocity():
     assert np.array_equal(field.sample([1200.0, 3400.0]), field.sample([[1200.0, 3400.0]])[0])
     with pytest.raises(ValueError, match="points"):
         field.velocity([1.0, 2.0, 3.0, 4.0])
+
+
+def test_a_single_point_gives_one_answer_from_obstacles_and_the_seabed():
+    zone = ap.NoGoZone([np.array([[0.0, 0.0], [10.0, 0.0], [10.0, 10.0], [0.0, 10.0]])])
+    obstacles = ap.Obstacles([zone])
+    assert obstacles.blocked([5.0, 5.0, 1.0]) is True and obstacles.blocked((50.0, 5.0, 1.0)) is False
+    assert list(obstacles.blocked(np.array([[5.0, 5.0, 1.0], [50.0, 5.0, 1.0]]))) == [True, False]
+    seabed = ap.Bathymetry(np.array([0.0, 100.0]), np.array([0.0, 100.0]), np.array([[50.0, 50.0], [50.0, 50.0]]))
+    assert seabed.depth([20.0, 30.0]) == pytest.approx(50.0) and seabed.depth(np.array([[20.0, 30.0]])).shape == (1,)
