@@ -251,12 +251,7 @@ Route RoutePlanner::plan(const OperatingGraph& graph, const RouteRequest& reques
     detail::RouteContext context(graph, request, o.objective);
     out.shortest_time = context.from_start()[static_cast<std::size_t>(request.target)];
     if (!(out.shortest_time <= request.budget * (1 + 1e-12))) {
-        out.message = std::isfinite(out.shortest_time)
-                          ? "the fastest path from node " + std::to_string(request.start) + " to node " +
-                                std::to_string(request.target) + " takes " + detail::to_text(out.shortest_time) +
-                                " s, more than the budget of " + detail::to_text(request.budget) + " s"
-                          : "node " + std::to_string(request.target) + " cannot be reached from node " +
-                                std::to_string(request.start) + " on the usable edges";
+        out.message = detail::no_route_message(request, out.shortest_time);
         out.cost = kInf;
         return finish();
     }
@@ -350,15 +345,34 @@ Route RoutePlanner::plan(const OperatingGraph& graph, const RouteRequest& reques
     out.log = r.log;
     out.nodes = best.nodes;
     out.score = best.score;
-    for (std::size_t k = 0; k + 1 < out.nodes.size(); ++k) {
-        const int a = out.nodes[k], b = out.nodes[k + 1];
-        const int e = graph.edge_index(a, b);
-        out.expected_leg_times.push_back(request.edge_times(e, graph.edges()(e, 0) == a ? 0 : 1));
-        out.time += out.expected_leg_times.back();
-    }
+    detail::set_route_legs(graph, request, out);
     out.cost = o.objective != RouteObjective::TimeFit ? -out.score : route_time_fit_cost(out.time, request.budget);
     return finish();
 }
+
+namespace detail {
+
+std::string no_route_message(const RouteRequest& request, double shortest_time) {
+    return std::isfinite(shortest_time)
+               ? "the fastest path from node " + std::to_string(request.start) + " to node " +
+                     std::to_string(request.target) + " takes " + detail::to_text(shortest_time) +
+                     " s, more than the budget of " + detail::to_text(request.budget) + " s"
+               : "node " + std::to_string(request.target) + " cannot be reached from node " +
+                     std::to_string(request.start) + " on the usable edges";
+}
+
+void set_route_legs(const OperatingGraph& graph, const RouteRequest& request, Route& route) {
+    route.expected_leg_times.clear();
+    route.time = 0.0;
+    for (std::size_t k = 0; k + 1 < route.nodes.size(); ++k) {
+        const int a = route.nodes[k], b = route.nodes[k + 1];
+        const int e = graph.edge_index(a, b);
+        route.expected_leg_times.push_back(request.edge_times(e, graph.edges()(e, 0) == a ? 0 : 1));
+        route.time += route.expected_leg_times.back();
+    }
+}
+
+}  // namespace detail
 
 Route plan_route(const OperatingGraph& graph, const RouteRequest& request, const RoutePlannerOptions& options) {
     return RoutePlanner(options).plan(graph, request);

@@ -49,6 +49,7 @@ RouteContext::RouteContext(const OperatingGraph& graph, const RouteRequest& requ
       score_(graph.scores().data(), graph.scores().data() + graph.n_nodes()),
       n_edges_(graph.n_edges()) {
     for (int c : request.collected) score_[static_cast<std::size_t>(c)] = 0.0;
+    own_score_ = score_;
     std::vector<char> removed(static_cast<std::size_t>(n_edges_), 0);
     for (int e : request.removed_edges) removed[static_cast<std::size_t>(e)] = 1;
     auto out = std::make_shared<Adjacency>(static_cast<std::size_t>(n_));
@@ -886,6 +887,57 @@ void RouteContext::improve(Walk& walk, int rounds, double detour_exponent, const
     walk = cur;
 }
 
+bool RouteContext::kick(const Walk& current, Rng& rng, Walk& kicked, std::vector<int>& removed,
+                        std::vector<int>& focus) const {
+    std::vector<int> stops = stops_of(current);
+    const std::vector<int> before = stops;
+    const std::size_t interior = stops.size() - 2;
+    if (interior == 0) return false;
+    // Remove 1 .. max(3, 15 %, at most 12) of the stops, as a run or scattered; now and then
+    // a run of 20-60 % of them, so that the route can leave a region for another (on
+    // clustered points no small kick moves a route from one cluster to the next).
+    const std::size_t most = std::max<std::size_t>(3, std::min<std::size_t>(12, interior * 15 / 100));
+    const double region_share =
+        kRegionKicks * std::min(1.0, static_cast<double>(kRegionKickScale) / static_cast<double>(interior));
+    const bool region = interior >= kRegionKickStops && rng.uniform01() < region_share;
+    const std::size_t drop =
+        region ? static_cast<std::size_t>(static_cast<double>(interior) * (0.2 + 0.4 * rng.uniform01())) + 1
+               : 1 + static_cast<std::size_t>(rng.index(std::min<std::uint64_t>(most, interior)));
+    if (region || rng.uniform01() < 0.5) {
+        const std::size_t first = 1 + static_cast<std::size_t>(rng.index(interior - drop + 1));
+        stops.erase(stops.begin() + static_cast<std::ptrdiff_t>(first),
+                    stops.begin() + static_cast<std::ptrdiff_t>(first + drop));
+    } else {
+        for (std::size_t d = 0; d < drop && stops.size() > 2; ++d)
+            stops.erase(stops.begin() + 1 + static_cast<std::ptrdiff_t>(rng.index(stops.size() - 2)));
+    }
+    if (!expand(stops, kicked) || kicked.time > budget_ * (1 + kSlack)) return false;
+    removed.clear();
+    const int kept = next_mark(taken_marks_, taken_mark_);
+    for (int v : stops) taken_marks_[static_cast<std::size_t>(v)] = kept;
+    for (int v : before)
+        if (taken_marks_[static_cast<std::size_t>(v)] != kept) removed.push_back(v);
+    // The kick's places: the ends of the steps it made (the neighbours of what it removed).
+    focus.clear();
+    for (std::size_t p = 0; p < before.size(); ++p) stop_index_[static_cast<std::size_t>(before[p])] = static_cast<int>(p);
+    for (std::size_t p = 0; p + 1 < stops.size(); ++p) {
+        const auto q = static_cast<std::size_t>(stop_index_[static_cast<std::size_t>(stops[p])]);
+        if (q + 1 >= before.size() || before[q + 1] != stops[p + 1]) {
+            focus.push_back(stops[p]);
+            focus.push_back(stops[p + 1]);
+        }
+    }
+    for (int v : before) stop_index_[static_cast<std::size_t>(v)] = -1;
+    return true;
+}
+
+double RouteContext::refill_greed(Rng& rng) {
+    // Score per second, score alone (the highest first, wherever), per root second, per square
+    // second.
+    constexpr double kExponents[] = {1.0, 0.0, 0.5, 2.0};
+    return kExponents[rng.index(4)];
+}
+
 void RouteContext::perturb_and_improve(Walk& walk, int kicks, std::uint64_t seed,
                                        const std::function<void(const Walk&)>& on_better, double greed) const {
     const Walk given = walk;
@@ -893,63 +945,37 @@ void RouteContext::perturb_and_improve(Walk& walk, int kicks, std::uint64_t seed
     if (on_better && better(walk, given)) on_better(walk);
     Rng rng(seed);
     Walk current = walk, trial;
+    std::vector<int> removed, focus;
     int last_gain = 0;
-    for (int kick = 0; kick < kicks; ++kick) {
+    for (int kick_number = 0; kick_number < kicks; ++kick_number) {
         if (expired() || collects_all(walk)) break;
-        std::vector<int> stops = stops_of(current);
-        const std::vector<int> before = stops;
-        const std::size_t interior = stops.size() - 2;
-        if (interior == 0) break;
-        // Remove 1 .. max(3, 15 %, at most 12) of the stops, as a run or scattered; now and then
-        // a run of 20-60 % of them, so that the route can leave a region for another (on
-        // clustered points no small kick moves a route from one cluster to the next).
-        const std::size_t most = std::max<std::size_t>(3, std::min<std::size_t>(12, interior * 15 / 100));
-        const double region_share =
-            kRegionKicks * std::min(1.0, static_cast<double>(kRegionKickScale) / static_cast<double>(interior));
-        const bool region = interior >= kRegionKickStops && rng.uniform01() < region_share;
-        const std::size_t drop =
-            region ? static_cast<std::size_t>(static_cast<double>(interior) * (0.2 + 0.4 * rng.uniform01())) + 1
-                   : 1 + static_cast<std::size_t>(rng.index(std::min<std::uint64_t>(most, interior)));
-        if (region || rng.uniform01() < 0.5) {
-            const std::size_t first = 1 + static_cast<std::size_t>(rng.index(interior - drop + 1));
-            stops.erase(stops.begin() + static_cast<std::ptrdiff_t>(first),
-                        stops.begin() + static_cast<std::ptrdiff_t>(first + drop));
-        } else {
-            for (std::size_t d = 0; d < drop && stops.size() > 2; ++d)
-                stops.erase(stops.begin() + 1 + static_cast<std::ptrdiff_t>(rng.index(stops.size() - 2)));
-        }
-        if (!expand(stops, trial) || trial.time > budget_ * (1 + kSlack)) continue;
-        // Refill with a randomly chosen greed: score per second, score alone (the highest first,
-        // wherever), per root second, per square second.
-        constexpr double kExponents[] = {1.0, 0.0, 0.5, 2.0};
-        std::vector<int> removed;  // kept out of the first refill, so that it explores
-        const int kept = next_mark(taken_marks_, taken_mark_);
-        for (int v : stops) taken_marks_[static_cast<std::size_t>(v)] = kept;
-        for (int v : before)
-            if (taken_marks_[static_cast<std::size_t>(v)] != kept) removed.push_back(v);
-        // The kick's places: the ends of the steps it made (the neighbours of what it removed).
-        std::vector<int> focus;
-        for (std::size_t p = 0; p < before.size(); ++p) stop_index_[static_cast<std::size_t>(before[p])] = static_cast<int>(p);
-        for (std::size_t p = 0; p + 1 < stops.size(); ++p) {
-            const auto q = static_cast<std::size_t>(stop_index_[static_cast<std::size_t>(stops[p])]);
-            if (q + 1 >= before.size() || before[q + 1] != stops[p + 1]) {
-                focus.push_back(stops[p]);
-                focus.push_back(stops[p + 1]);
-            }
-        }
-        for (int v : before) stop_index_[static_cast<std::size_t>(v)] = -1;
-        improve(trial, -1, kExponents[rng.index(4)], removed, &focus);
+        const std::size_t stops = stops_of(current).size();
+        if (stops <= 2) break;
+        if (!kick(current, rng, trial, removed, focus)) continue;
+        // Refill with a randomly chosen greed; the removed nodes are kept out of the first
+        // refill, so that it explores.
+        improve(trial, -1, refill_greed(rng), removed, &focus);
         // Walk on from a result that is better than the current one, or now and then from any
         // result (so the search leaves a local optimum); fall back to the best after a streak.
         if (better(trial, current) || rng.uniform01() < 0.1) current = trial;
         if (better(current, walk)) {
             walk = current;
-            last_gain = kick;
+            last_gain = kick_number;
             if (on_better) on_better(walk);
-        } else if (kick % 20 == 19) {
+        } else if (kick_number % 20 == 19) {
             current = walk;
         }
-        if (kick - last_gain >= std::max<int>(kPatience, static_cast<int>(stops.size()))) break;  // stagnant: more kicks rarely pay
+        const int patience = std::max<int>(kPatience, static_cast<int>(stops - removed.size()));  // the kicked route's
+        if (kick_number - last_gain >= patience) break;  // stagnant: more kicks rarely pay
+    }
+}
+
+void RouteContext::exclude(const std::vector<char>& excluded) {
+    reachable_score_ = 0.0;
+    for (int v = 0; v < n_; ++v) {
+        const auto sv = static_cast<std::size_t>(v);
+        score_[sv] = excluded[sv] ? 0.0 : own_score_[sv];
+        if (position_[sv] >= 0) reachable_score_ += score_[sv];
     }
 }
 

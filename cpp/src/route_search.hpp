@@ -6,16 +6,23 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <string>
 #include <unordered_map>
 #include <vector>
 
 #include <Eigen/Core>
 
+#include "auvplan/detail/random.hpp"
 #include "auvplan/graph.hpp"
 #include "auvplan/route_planner.hpp"
 #include "leg_times.hpp"
 
 namespace auvplan::detail {
+
+/// Why no route fits a request whose fastest start -> target time is shortest_time.
+std::string no_route_message(const RouteRequest& request, double shortest_time);
+/// Sets a route's expected_leg_times and time from its nodes (the request's edge times).
+void set_route_legs(const OperatingGraph& graph, const RouteRequest& request, Route& route);
 
 /// A walk on the graph with its time and score.
 struct Walk {
@@ -62,6 +69,31 @@ public:
     /// The first search inserts with `greed` as improve()'s detour_exponent.
     void perturb_and_improve(Walk& walk, int kicks, std::uint64_t seed,
                              const std::function<void(const Walk&)>& on_better = nullptr, double greed = 1.0) const;
+    /// A kick of the iterated local search: `kicked` is `current` with some of its stops removed
+    /// (a run or scattered, 1 .. max(3, 15 %, at most 12) of them; now and then a run of 20-60 %),
+    /// `removed` those stops, `focus` the ends of the steps the kick made. false when the
+    /// remaining stops do not make a walk within the budget (the kick is skipped).
+    bool kick(const Walk& current, Rng& rng, Walk& kicked, std::vector<int>& removed, std::vector<int>& focus) const;
+    /// The greed of a refill after a kick, drawn from rng (improve()'s detour_exponent).
+    static double refill_greed(Rng& rng);
+
+    /// Nodes whose scores this search must not count (excluded[v] != 0: another vehicle of a
+    /// fleet collects them); the others get their own scores back. A walk scored before must be
+    /// rescored.
+    void exclude(const std::vector<char>& excluded);
+    /// A node's score as this search counts it (0 when collected or excluded).
+    double score(int v) const { return score_[static_cast<std::size_t>(v)]; }
+    /// A node's score before exclusion (0 when collected).
+    double own_score(int v) const { return own_score_[static_cast<std::size_t>(v)]; }
+    /// The walk's stops (its distinct nodes, start first, target last) and the walk through
+    /// given stops joined by fastest paths (false when an edge would be used twice or a stop is
+    /// unreachable; the budget is not checked); a leg's fastest time (inf: no path).
+    std::vector<int> stops(const Walk& walk) const { return stops_of(walk); }
+    bool walk_through_stops(const std::vector<int>& stops, Walk& out) const { return expand(stops, out); }
+    double leg_time(int a, int b) const { return leg(a, b); }
+    /// Sets walk.score to the scores of its distinct nodes as now counted.
+    void rescore(Walk& walk) const { walk.score = walk_score(walk.nodes); }
+
     /// The fastest start -> target walk: nothing collected on the way but what lies on it.
     Walk fastest_walk() const;
     /// The fastest walk start -> via -> target (via a neighbour of via when a round trip would
@@ -126,6 +158,7 @@ private:
     double budget_;
     RouteObjective objective_;
     std::vector<double> score_;
+    std::vector<double> own_score_;  ///< score_ before exclude()
     // Shared by the copies of a context (one per planning thread): immutable.
     std::shared_ptr<const Adjacency> out_, in_;
     std::shared_ptr<const LegTimes> legs_;

@@ -1,0 +1,439 @@
+#include "auvplan/fleet_planner.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <functional>
+#include <numeric>
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+#include "auvplan/detail/check.hpp"
+#include "auvplan/detail/random.hpp"
+#include "route_search.hpp"
+
+namespace auvplan {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+/// The share of kicks that rebuild the kicked routes from nothing rather than remove some of
+/// their stops: on Chao's 4-vehicle instances of 100 nodes the mean gap to the best-known scores
+/// was 1.3 % without, 0.9 % at 0.05, 0.27 % at 0.4 and 0.39 % at 1.
+constexpr double kRebuildShare = 0.4;
+
+/// The fleet's routes (one walk per vehicle that can start) and who is credited with each node.
+struct Fleet {
+    std::vector<detail::Walk> walks;
+    std::vector<int> owner;  ///< per node: the walk credited with its score, -1 none
+    double score = 0.0;
+    double time = 0.0;  ///< the walks' times summed
+};
+
+/// The iterated local search over a fleet. Each vehicle's route is searched by its own
+/// RouteContext (its start, target, battery and edge times) with the nodes credited to the other
+/// vehicles excluded, so that the single-vehicle moves (insertion, exchange, 2-opt, relocation,
+/// removal) serve the fleet; a kick removes stops from one or two routes, and the other routes
+/// may take what it freed before the kicked ones refill: nodes move between vehicles that way.
+class FleetSearch {
+public:
+    FleetSearch(std::vector<detail::RouteContext>& contexts, std::vector<double> scores, RouteObjective objective)
+        : contexts_(contexts), scores_(std::move(scores)), objective_(objective) {
+        const std::size_t n = scores_.size();
+        excluded_.assign(n, 0);
+        reachable_.assign(n, 0);
+        for (const auto& c : contexts_)
+            for (int v : c.reachable()) reachable_[static_cast<std::size_t>(v)] = 1;
+        double smallest = std::numeric_limits<double>::infinity();
+        for (std::size_t v = 0; v < n; ++v) {
+            if (reachable_[v]) reachable_score_ += scores_[v];
+            if (scores_[v] > 0.0) smallest = std::min(smallest, scores_[v]);
+        }
+        for (const auto& c : contexts_) total_budget_ += c.budget();
+        // Ties (equal scores) go by the routes' times, by a term that never outweighs a score.
+        tie_weight_ = 1e-6 * (std::isfinite(smallest) ? smallest : 1.0);
+    }
+
+    /// Credits the walks' nodes: a node stays with the walk it was credited to while that walk
+    /// still visits it, otherwise it goes to the first walk that does.
+    void credit(Fleet& f) const {
+        std::vector<int> owner(scores_.size(), -1);
+        for (std::size_t k = 0; k < f.walks.size(); ++k)
+            for (int v : f.walks[k].nodes)
+                if (!f.owner.empty() && f.owner[static_cast<std::size_t>(v)] == static_cast<int>(k))
+                    owner[static_cast<std::size_t>(v)] = static_cast<int>(k);
+        f.time = 0.0;
+        for (std::size_t k = 0; k < f.walks.size(); ++k) {
+            f.time += f.walks[k].time;
+            for (int v : f.walks[k].nodes)
+                if (owner[static_cast<std::size_t>(v)] < 0 && scores_[static_cast<std::size_t>(v)] > 0.0)
+                    owner[static_cast<std::size_t>(v)] = static_cast<int>(k);
+        }
+        f.score = 0.0;
+        for (std::size_t v = 0; v < owner.size(); ++v)
+            if (owner[v] >= 0) f.score += scores_[v];
+        f.owner = std::move(owner);
+    }
+
+    /// Points context k at the fleet: the nodes credited to other walks count nothing for it.
+    void focus_on(const Fleet& f, std::size_t k) {
+        for (std::size_t v = 0; v < excluded_.size(); ++v)
+            excluded_[v] = f.owner[v] >= 0 && f.owner[v] != static_cast<int>(k);
+        contexts_[k].exclude(excluded_);
+    }
+
+    /// Searches walk k again with the other walks' nodes excluded.
+    void improve(Fleet& f, std::size_t k, double greed, const std::vector<int>& tabu, const std::vector<int>* focus) {
+        focus_on(f, k);
+        contexts_[k].rescore(f.walks[k]);
+        contexts_[k].improve(f.walks[k], -1, greed, tabu, focus);
+        credit(f);
+    }
+
+    /// Moves between routes, which the single-route search cannot make: a stop of one walk goes
+    /// to the cheapest gap of another when that saves time, and two walks trade a stop each (in
+    /// each other's place) when that saves time; the walks that gave a stop up are refilled by
+    /// insertion (they have time to spare now). Returns whether anything moved.
+    bool trade(Fleet& f) {
+        const std::size_t walks = f.walks.size();
+        if (walks < 2 || expired()) return false;
+        constexpr double kTiny = 1e-9;
+        std::vector<std::vector<int>> stops(walks);
+        for (std::size_t k = 0; k < walks; ++k) stops[k] = contexts_[k].stops(f.walks[k]);
+        auto leg = [&](std::size_t k, int a, int b) { return contexts_[k].leg_time(a, b); };
+        auto fits = [&](std::size_t k, const detail::Walk& w) { return w.time <= contexts_[k].budget() * (1 + 1e-12); };
+        auto credited = [&](std::size_t k, int v) { return f.owner[static_cast<std::size_t>(v)] == static_cast<int>(k); };
+        std::vector<char> gave(walks, 0);
+        detail::Walk wa, wb;
+        bool any = false;
+        auto apply = [&](std::size_t a, std::vector<int> sa, std::size_t b, std::vector<int> sb) {
+            if (!contexts_[a].walk_through_stops(sa, wa) || !fits(a, wa)) return false;
+            if (!contexts_[b].walk_through_stops(sb, wb) || !fits(b, wb)) return false;
+            const double before = f.walks[a].time + f.walks[b].time;
+            if (!(wa.time + wb.time < before - kTiny)) return false;
+            f.walks[a] = wa;
+            f.walks[b] = wb;
+            stops[a] = std::move(sa);
+            stops[b] = std::move(sb);
+            credit(f);
+            return true;
+        };
+        for (std::size_t b = 0; b < walks; ++b)
+            for (std::size_t p = 1; p + 1 < stops[b].size(); ++p) {
+                const int v = stops[b][p];
+                if (!credited(b, v)) continue;
+                const std::vector<int>& sb = stops[b];
+                const double saving = leg(b, sb[p - 1], v) + leg(b, v, sb[p + 1]) - leg(b, sb[p - 1], sb[p + 1]);
+                bool moved = false;
+                for (std::size_t a = 0; a < walks && !moved; ++a) {
+                    if (a == b) continue;
+                    const std::vector<int>& sa = stops[a];
+                    // Relocation: v to the cheapest gap of walk a.
+                    double cheapest = std::numeric_limits<double>::infinity();
+                    std::size_t at = 0;
+                    for (std::size_t q = 0; q + 1 < sa.size(); ++q) {
+                        const double d = leg(a, sa[q], v) + leg(a, v, sa[q + 1]) - leg(a, sa[q], sa[q + 1]);
+                        if (d < cheapest) cheapest = d, at = q + 1;
+                    }
+                    if (cheapest < saving - kTiny && f.walks[a].time + cheapest <= contexts_[a].budget() * (1 + 1e-12)) {
+                        std::vector<int> new_a = sa, new_b = sb;
+                        new_a.insert(new_a.begin() + static_cast<std::ptrdiff_t>(at), v);
+                        new_b.erase(new_b.begin() + static_cast<std::ptrdiff_t>(p));
+                        if (apply(a, std::move(new_a), b, std::move(new_b))) {
+                            moved = true;
+                            break;
+                        }
+                    }
+                    // Swap: v takes the place of a stop u of walk a, u takes v's.
+                    for (std::size_t q = 1; q + 1 < sa.size(); ++q) {
+                        const int u = sa[q];
+                        if (!credited(a, u)) continue;
+                        const double da = leg(a, sa[q - 1], v) + leg(a, v, sa[q + 1]) - leg(a, sa[q - 1], u) - leg(a, u, sa[q + 1]);
+                        const double db = leg(b, sb[p - 1], u) + leg(b, u, sb[p + 1]) - leg(b, sb[p - 1], v) - leg(b, v, sb[p + 1]);
+                        if (!(da + db < -kTiny) || f.walks[a].time + da > contexts_[a].budget() * (1 + 1e-12) ||
+                            f.walks[b].time + db > contexts_[b].budget() * (1 + 1e-12))
+                            continue;
+                        std::vector<int> new_a = sa, new_b = sb;
+                        new_a[q] = v;
+                        new_b[p] = u;
+                        if (apply(a, std::move(new_a), b, std::move(new_b))) {
+                            moved = true;
+                            break;
+                        }
+                    }
+                }
+                if (moved) {
+                    gave[b] = 1;
+                    any = true;
+                    --p;  // the stop now at p is new
+                }
+            }
+        const std::vector<int> insertion_only;
+        for (std::size_t k = 0; k < walks; ++k)
+            if (gave[k]) improve(f, k, 1.0, {}, &insertion_only);
+        return any;
+    }
+
+    double cost(const Fleet& f) const {
+        const double fill = total_budget_ > 0.0 ? f.time / total_budget_ : 0.0;
+        return -f.score + (objective_ == RouteObjective::ScoreFill ? -1.0 : 1.0) * tie_weight_ * fill;
+    }
+    bool better(const Fleet& a, const Fleet& b) const { return cost(a) < cost(b); }
+    bool complete(const Fleet& f) const { return f.score >= reachable_score_; }
+    bool expired() const { return contexts_.front().expired(); }
+
+    /// One chain: the walks built in `order` with insertion by score / detour^greed, then
+    /// `kicks` kicks (fewer when stagnant).
+    Fleet chain(const std::vector<std::size_t>& order, double greed, int kicks, int patience, std::uint64_t seed,
+                const std::function<void(const Fleet&)>& on_better) {
+        const std::size_t vehicles = contexts_.size();
+        Fleet best;
+        for (auto& c : contexts_) best.walks.push_back(c.fastest_walk());
+        credit(best);
+        for (std::size_t k : order) improve(best, k, greed, {}, nullptr);
+        trade(best);
+        if (on_better) on_better(best);
+        detail::Rng rng(seed);
+        Fleet current = best, trial;
+        std::vector<int> removed[2], focus[2];
+        const std::vector<int> receiver_focus;  // insertion, then moves next to what it changed
+        std::vector<std::size_t> others;
+        int last_gain = 0;
+        for (int kick = 0; kick < kicks; ++kick) {
+            if (expired() || complete(best)) break;
+            // Kick one route, or two (so that both may trade nodes), among those with stops.
+            std::vector<std::size_t> kickable;
+            std::size_t stops = 0;
+            for (std::size_t k = 0; k < vehicles; ++k) {
+                stops += current.walks[k].nodes.size();
+                if (current.walks[k].nodes.size() > 2) kickable.push_back(k);
+            }
+            if (kickable.empty()) break;
+            trial = current;
+            std::size_t kicked[2] = {0, 0};
+            std::size_t n_kicked = 0;
+            const std::size_t wanted = kickable.size() > 1 && rng.uniform01() < 0.5 ? 2 : 1;
+            // Now and then the kicked routes are rebuilt from nothing, so that the fleet can
+            // share the area out anew.
+            const bool rebuild = rng.uniform01() < kRebuildShare;
+            while (n_kicked < wanted) {
+                const std::size_t k = kickable[static_cast<std::size_t>(rng.index(kickable.size()))];
+                if (n_kicked == 1 && k == kicked[0]) continue;
+                focus_on(trial, k);
+                detail::Walk w;
+                if (rebuild) {
+                    removed[n_kicked] = contexts_[k].stops(trial.walks[k]);
+                    w = contexts_[k].fastest_walk();
+                } else if (!contexts_[k].kick(trial.walks[k], rng, w, removed[n_kicked], focus[n_kicked])) {
+                    break;
+                }
+                trial.walks[k] = std::move(w);
+                kicked[n_kicked++] = k;
+            }
+            if (n_kicked == 0) continue;
+            credit(trial);
+            // The others in a random order, at most three of them: they may take what was freed.
+            others.clear();
+            for (std::size_t k = 0; k < vehicles; ++k)
+                if (k != kicked[0] && (n_kicked < 2 || k != kicked[1])) others.push_back(k);
+            for (std::size_t i = others.size(); i > 1; --i)
+                std::swap(others[i - 1], others[static_cast<std::size_t>(rng.index(i))]);
+            if (others.size() > 3) others.resize(3);
+            const bool others_first = rng.uniform01() < 0.5;
+            auto refill_kicked = [&] {
+                for (std::size_t i = 0; i < n_kicked; ++i)
+                    improve(trial, kicked[i], detail::RouteContext::refill_greed(rng), removed[i], rebuild ? nullptr : &focus[i]);
+            };
+            if (!others_first) refill_kicked();
+            for (std::size_t k : others) improve(trial, k, detail::RouteContext::refill_greed(rng), {}, &receiver_focus);
+            if (others_first) refill_kicked();
+            trade(trial);
+            // Walk on from a better fleet, or now and then from any; back to the best after a streak.
+            if (better(trial, current) || rng.uniform01() < 0.1) current = trial;
+            if (better(current, best)) {
+                best = current;
+                last_gain = kick;
+                if (on_better) on_better(best);
+            } else if (kick % 20 == 19) {
+                current = best;
+            }
+            if (kick - last_gain >= std::max<int>(patience, static_cast<int>(stops))) break;
+        }
+        return best;
+    }
+
+    /// Lengthens every walk towards its battery (score_fill) without giving up a node.
+    void lengthen(Fleet& f) {
+        for (std::size_t k = 0; k < f.walks.size(); ++k) {
+            focus_on(f, k);
+            contexts_[k].lengthen(f.walks[k]);
+            credit(f);
+        }
+    }
+
+private:
+    std::vector<detail::RouteContext>& contexts_;
+    std::vector<double> scores_;  ///< the graph's scores, the fleet's collected nodes at 0
+    RouteObjective objective_;
+    std::vector<char> excluded_;
+    std::vector<char> reachable_;  ///< nodes some vehicle can reach
+    double reachable_score_ = 0.0;
+    double total_budget_ = 0.0;
+    double tie_weight_ = 0.0;
+};
+
+}  // namespace
+
+void FleetRequest::validate(const OperatingGraph& graph) const {
+    if (vehicles.empty()) detail::fail_argument("vehicles", "[]", "a fleet needs at least one vehicle");
+    for (std::size_t k = 0; k < vehicles.size(); ++k) {
+        try {
+            vehicles[k].validate(graph);
+        } catch (const std::invalid_argument& e) {
+            throw std::invalid_argument("vehicles[" + std::to_string(k) + "]." + e.what());
+        }
+    }
+    for (int c : collected)
+        if (c < 0 || c >= graph.n_nodes())
+            detail::fail_argument("collected", c, "unknown node (the graph has " + std::to_string(graph.n_nodes()) + ")");
+}
+
+void FleetPlannerOptions::validate() const {
+    if (objective == RouteObjective::TimeFit)
+        detail::fail_argument("objective", to_string(objective), "a fleet plans for score or score_fill");
+    if (kicks < 0) detail::fail_argument("kicks", kicks, "must be non-negative");
+    if (restarts < 0) detail::fail_argument("restarts", restarts, "must be non-negative");
+    if (patience < 1) detail::fail_argument("patience", patience, "must be positive");
+    detail::require_limit("time_limit", time_limit);
+}
+
+FleetPlan plan_fleet(const OperatingGraph& graph, const FleetRequest& request, const FleetPlannerOptions& options) {
+    const auto clock_start = Clock::now();
+    request.validate(graph);
+    options.validate();
+    const auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - clock_start).count(); };
+    FleetPlan out;
+    out.seed = options.seed;
+    const std::size_t n = static_cast<std::size_t>(graph.n_nodes());
+    out.owner.assign(n, -1);
+    out.routes.resize(request.vehicles.size());
+
+    // The fleet's collected nodes count for no vehicle; each vehicle's request gets them all.
+    std::vector<int> collected = request.collected;
+    for (const auto& v : request.vehicles) collected.insert(collected.end(), v.collected.begin(), v.collected.end());
+    std::sort(collected.begin(), collected.end());
+    collected.erase(std::unique(collected.begin(), collected.end()), collected.end());
+    std::vector<double> scores(graph.scores().data(), graph.scores().data() + graph.n_nodes());
+    for (int c : collected) scores[static_cast<std::size_t>(c)] = 0.0;
+
+    std::vector<detail::RouteContext> contexts;
+    std::vector<std::size_t> vehicle_of;  // the request's index of each context
+    for (std::size_t k = 0; k < request.vehicles.size(); ++k) {
+        RouteRequest r = request.vehicles[k];
+        r.collected = collected;
+        Route& route = out.routes[k];
+        route.budget = r.budget;
+        route.solver = "fleet";
+        route.seed = options.seed;
+        detail::RouteContext context(graph, r, options.objective);
+        route.shortest_time = context.from_start()[static_cast<std::size_t>(r.target)];
+        if (!(route.shortest_time <= r.budget * (1 + 1e-12))) {
+            route.message = detail::no_route_message(r, route.shortest_time);
+            route.cost = std::numeric_limits<double>::infinity();
+            continue;
+        }
+        contexts.push_back(std::move(context));
+        vehicle_of.push_back(k);
+    }
+    if (std::isfinite(options.time_limit)) {
+        const auto deadline = clock_start + std::chrono::duration_cast<Clock::duration>(
+                                                std::chrono::duration<double>(options.time_limit));
+        for (auto& c : contexts) c.set_deadline(deadline);
+    }
+
+    if (!contexts.empty()) {
+        FleetSearch search(contexts, scores, options.objective);
+        auto record = [&](const Fleet& f) {
+            if (out.progress.empty() || f.score > out.progress.back().score ||
+                (f.score == out.progress.back().score && f.time != out.progress.back().time))
+                out.progress.push_back({elapsed(), f.score, f.time});
+        };
+        // Chains: the vehicles built in the request's order, then in orders and greeds drawn by
+        // the seed (a vehicle built first takes the best nodes near it; the order decides who
+        // serves what).
+        const int chains = std::max(1, std::min(options.restarts + 1, std::max(1, options.kicks)));
+        detail::Rng rng(options.seed ^ 0x2545f4914f6cdd1dULL);
+        constexpr double kGreed[] = {1.0, 0.5, 2.0, 0.0, 0.25};
+        Fleet best;
+        for (int c = 0; c < chains; ++c) {
+            if (search.expired()) break;
+            std::vector<std::size_t> order(contexts.size());
+            std::iota(order.begin(), order.end(), std::size_t{0});
+            if (c > 0)
+                for (std::size_t i = order.size(); i > 1; --i)
+                    std::swap(order[i - 1], order[static_cast<std::size_t>(rng.index(i))]);
+            const std::uint64_t seed = rng.next();
+            Fleet f = search.chain(order, kGreed[c % 5], options.kicks / chains, options.patience, seed,
+                                   [&](const Fleet& better) {
+                                       if (best.walks.empty() || search.better(better, best)) record(better);
+                                   });
+            if (best.walks.empty() || search.better(f, best)) best = std::move(f);
+            if (search.complete(best)) break;
+        }
+        if (options.objective == RouteObjective::ScoreFill) search.lengthen(best);
+        const Status status = search.expired() ? Status::TimeLimit : Status::Converged;
+        for (std::size_t i = 0; i < contexts.size(); ++i) {
+            const std::size_t k = vehicle_of[i];
+            Route& route = out.routes[k];
+            route.status = RouteStatus::Feasible;
+            route.solver_status = status;
+            route.nodes = best.walks[i].nodes;
+            detail::set_route_legs(graph, request.vehicles[k], route);
+            route.score = 0.0;
+            for (std::size_t v = 0; v < n; ++v)
+                if (best.owner[v] == static_cast<int>(i)) {
+                    route.score += scores[v];
+                    out.owner[v] = static_cast<int>(k);
+                }
+            route.cost = -route.score;
+        }
+        out.score = best.score;
+    }
+    out.wall_time = elapsed();
+    for (auto& route : out.routes) route.wall_time = out.wall_time;
+    return out;
+}
+
+std::string check_fleet(const OperatingGraph& graph, const FleetRequest& request,
+                        const std::vector<std::vector<int>>& routes) {
+    request.validate(graph);
+    if (routes.size() != request.vehicles.size())
+        return std::to_string(routes.size()) + " routes for " + std::to_string(request.vehicles.size()) + " vehicles";
+    for (std::size_t k = 0; k < routes.size(); ++k) {
+        if (routes[k].empty()) continue;  // the vehicle stays unused
+        const std::string why = check_route(graph, request.vehicles[k], routes[k]);
+        if (!why.empty()) return "vehicle " + std::to_string(k) + ": " + why;
+    }
+    return "";
+}
+
+double fleet_score(const OperatingGraph& graph, const FleetRequest& request, const std::vector<std::vector<int>>& routes) {
+    std::vector<char> counted(static_cast<std::size_t>(graph.n_nodes()), 0);
+    auto skip = [&](int v) { counted[static_cast<std::size_t>(v)] = 1; };
+    for (int c : request.collected) skip(c);
+    for (const auto& v : request.vehicles)
+        for (int c : v.collected) skip(c);
+    double score = 0.0;
+    for (const auto& route : routes)
+        for (int v : route) {
+            if (v < 0 || v >= graph.n_nodes()) detail::fail_argument("routes", v, "unknown node");
+            if (!counted[static_cast<std::size_t>(v)]) {
+                counted[static_cast<std::size_t>(v)] = 1;
+                score += graph.scores()(v);
+            }
+        }
+    return score;
+}
+
+}  // namespace auvplan
