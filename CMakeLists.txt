@@ -54,6 +54,7 @@ add_library(auvplan
   cpp/src/current.cpp
   cpp/src/curvilinear_current.cpp
   cpp/src/firefly.cpp
+  cpp/src/fleet_mission.cpp
   cpp/src/fleet_planner.cpp
   cpp/src/graph.cpp
   cpp/src/leg_times.cpp

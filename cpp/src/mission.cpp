@@ -33,6 +33,7 @@ std::string to_string(MissionStatus status) {
         case MissionStatus::BatteryExhausted: return "battery_exhausted";
         case MissionStatus::InfeasibleStart: return "infeasible_start";
         case MissionStatus::InProgress: return "in_progress";
+        case MissionStatus::Aborted: return "aborted";
     }
     return "unknown";
 }
@@ -104,6 +105,7 @@ Route MissionSupervisor::plan_from(int node, double time_left, bool may_spend_ma
     request.target = target_;  // validated by the planner
     request.removed_edges = removed_;
     request.collected = report_.visited;
+    request.collected.insert(request.collected.end(), claimed_.begin(), claimed_.end());
     double compute = 0.0;
     auto attempt = [&](double budget, double factor) {
         request.budget = std::max(0.0, budget);
@@ -423,6 +425,60 @@ void MissionSupervisor::replan(const std::string& reason) {
     route_ = route.nodes;
     next_ = 0;
     if (route_.size() == 1) finish(MissionStatus::Completed, "");  // re-planned at the target
+}
+
+std::vector<int> MissionSupervisor::route_ahead() const {
+    if (finished_ || route_.empty()) return {current_};
+    return std::vector<int>(route_.begin() + static_cast<std::ptrdiff_t>(next_), route_.end());
+}
+
+RouteRequest MissionSupervisor::replan_request() const {
+    RouteRequest request;
+    request.start = current_;
+    request.target = target_;
+    request.removed_edges = removed_;
+    request.collected = report_.visited;
+    request.collected.insert(request.collected.end(), claimed_.begin(), claimed_.end());
+    const bool robust = options_.policy == ReroutePolicy::Robust;
+    request.budget = std::max(0.0, remaining() - reserve_kept());
+    request.edge_times = edge_times_ * (robust ? robust_factor(0.0, 0.0) : forecast_factor());
+    return request;
+}
+
+bool MissionSupervisor::follow(const std::vector<int>& route, const std::string& reason) {
+    if (finished_ || has_path_) return false;
+    const RouteRequest request = replan_request();
+    if (!check_route(graph_, request, route).empty()) return false;
+    if (options_.policy == ReroutePolicy::Robust && route.size() >= 2 && !way_home_fits(current_, route[1], remaining()))
+        return false;
+    RerouteRecord record;
+    record.at_node = current_;
+    record.reason = reason;
+    record.old_route = route_ahead();
+    record.new_route = route;
+    record.remaining_time = request.budget;
+    report_.reroutes.push_back(std::move(record));
+    if (report_.legs.empty()) report_.first_route = route;
+    if (options_.policy == ReroutePolicy::Robust) robust_factor_ = robust_factor(0.0, 0.0);
+    route_ = route;
+    next_ = 0;
+    early_ = 0.0;
+    if (route_.size() == 1) finish(MissionStatus::Completed, "");
+    return true;
+}
+
+void MissionSupervisor::reroute(const std::string& reason) {
+    if (finished_) throw Error("MissionSupervisor::reroute: the mission is over (" + to_string(report_.status) + ")");
+    if (has_path_) throw Error("MissionSupervisor::reroute: between legs only (the next leg is planned)");
+    replan(reason);
+}
+
+void MissionSupervisor::abort(const std::string& reason) {
+    if (finished_) return;
+    finished_ = true;
+    has_path_ = false;
+    report_.status = MissionStatus::Aborted;
+    report_.message = reason;
 }
 
 MissionReport MissionSupervisor::report() const {

@@ -1,7 +1,7 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-set(AUVPLAN_CPP_TESTS bspline current curvilinear_current error fleet_planner graph kinematics local_planner mission obstacles optimizers path_problem reference_planner route_planner threads units vehicle)
+set(AUVPLAN_CPP_TESTS bspline current curvilinear_current error fleet_mission fleet_planner graph kinematics local_planner mission obstacles optimizers path_problem reference_planner route_planner threads units vehicle)
 foreach(name IN LISTS AUVPLAN_CPP_TESTS)
   add_executable(test_${name} test_${name}.cpp)
   target_link_libraries(test_${name} PRIVATE auvplan::auvplan GTest::gtest GTest::gtest_main)
@@ -28,3 +28,6 @@ add_test(NAME cmake_export.vehicle_mission COMMAND ${CMAKE_BINARY_DIR}/export_co
 set_tests_properties(cmake_export.install PROPERTIES FIXTURES_SETUP auvplan_stage)
 set_tests_properties(cmake_export.consumer PROPERTIES FIXTURES_REQUIRED auvplan_stage FIXTURES_SETUP auvplan_consumer)
 set_tests_properties(cmake_export.vehicle_mission PROPERTIES FIXTURES_REQUIRED auvplan_consumer)
+# examples/cpp/fleet_mission.cpp: fleet software driving the fleet supervisor leg by leg.
+add_test(NAME cmake_export.fleet_mission COMMAND ${CMAKE_BINARY_DIR}/export_consumer/fleet_mission)
+set_tests_properties(cmake_export.fleet_mission PROPERTIES FIXTURES_REQUIRED auvplan_consumer)

@@ -6,6 +6,7 @@
 #include "auvplan/curvilinear_current.hpp"
 #include "auvplan/error.hpp"
 #include "auvplan/firefly.hpp"
+#include "auvplan/fleet_mission.hpp"
 #include "auvplan/fleet_planner.hpp"
 #include "auvplan/graph.hpp"
 #include "auvplan/kinematics.hpp"

@@ -101,6 +101,7 @@ enum class MissionStatus {
     BatteryExhausted,  ///< the battery ran out (or no route fits the remaining time) before the target
     InfeasibleStart,   ///< no route from the start fits the battery at all
     InProgress,        ///< not over yet: report() between legs, or after run() stopped on an error
+    Aborted,           ///< the vehicle was lost or aborted the mission (abort(); a fleet's event)
 };
 std::string to_string(MissionStatus status);
 
@@ -150,6 +151,27 @@ public:
 
     /// A whole simulated mission: each leg's path is flown through `truth` (evaluate_path).
     MissionReport run(const CurrentField& truth);
+
+    // Hooks for a fleet (FleetSupervisor), called between legs.
+    /// Nodes other vehicles serve or have collected: this vehicle's plans count them as collected
+    /// (it may pass them, it does not go for them).
+    void set_claimed(std::vector<int> nodes) { claimed_ = std::move(nodes); }
+    /// The route ahead: from the current node to the target.
+    std::vector<int> route_ahead() const;
+    /// The mission time flown so far (s).
+    double clock() const { return clock_; }
+    /// The request a re-plan from here makes: from the current node, the time left less what the
+    /// policy keeps back, the expected times scaled by the policy's forecast factor, the flown
+    /// edges removed, the visited and claimed nodes collected.
+    RouteRequest replan_request() const;
+    /// Follows `route` from the current node on (a fleet's allocation), recorded as a re-route
+    /// with `reason`. Refused (false, the route ahead kept) when it is not a valid route for
+    /// replan_request() or, under the robust policy, its first leg leaves no way home.
+    bool follow(const std::vector<int>& route, const std::string& reason);
+    /// Re-plans from the current node now, e.g. when other vehicles offered their nodes.
+    void reroute(const std::string& reason);
+    /// Ends the mission here: the vehicle is lost or aborts (status aborted, the message says why).
+    void abort(const std::string& reason);
 
 private:
     void replan(const std::string& reason);
@@ -205,6 +227,7 @@ private:
     double clock_ = 0.0;      ///< mission time flown (s)
     double early_ = 0.0;      ///< time gained on legs since the last re-plan (s)
     std::vector<int> removed_;
+    std::vector<int> claimed_;  ///< nodes other vehicles of a fleet serve or have collected
     bool reserve_spent_ = false;  ///< a plan needed the reserve
     double flown_planned_ = 0.0, flown_measured_ = 0.0;  ///< Σ planned and Σ flown leg times (s)
     bool factor_spent_ = false;     ///< a plan needed the forecast factor given up
