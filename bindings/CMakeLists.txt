@@ -6,6 +6,8 @@ pybind11_add_module(_core MODULE
   bind_bspline.cpp
   bind_current.cpp
   bind_error.cpp
+  bind_fleet_mission.cpp
+  bind_fleet_planner.cpp
   bind_graph.cpp
   bind_kinematics.cpp
   bind_local_planner.cpp

@@ -1,48 +1,17 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
-#include <mutex>
 #include <string>
-#include <unordered_set>
 
 #include "auvplan/error.hpp"
 #include "auvplan/mission.hpp"
 #include "convert.hpp"
+#include "in_use.hpp"
 
 namespace py = pybind11;
 using namespace auvplan;
 using namespace auvplan::glue;
 
-namespace {
-/// Marks an object as inside a call for the guard's lifetime; a second, concurrent call on the
-/// same object (from another thread, the GIL being released) is refused.
-class InUse {
-public:
-    InUse(const void* object, const char* call) : object_(object) {
-        const std::lock_guard<std::mutex> lock(mutex());
-        if (!busy().insert(object).second)
-            throw Error(std::string(call) + ": the object is in use by another thread (one mission, one thread at a "
-                        "time: give each thread its own, or wait for the other call to return)");
-    }
-    ~InUse() {
-        const std::lock_guard<std::mutex> lock(mutex());
-        busy().erase(object_);
-    }
-    InUse(const InUse&) = delete;
-    InUse& operator=(const InUse&) = delete;
-
-private:
-    static std::mutex& mutex() {
-        static std::mutex m;
-        return m;
-    }
-    static std::unordered_set<const void*>& busy() {
-        static std::unordered_set<const void*> s;
-        return s;
-    }
-    const void* object_;
-};
-}  // namespace
 
 void bind_mission(py::module_& m) {
     py::class_<MissionOptions>(m, "MissionOptions",
@@ -112,7 +81,7 @@ void bind_mission(py::module_& m) {
                               "A flown mission: its status, the legs flown, the re-routes, the nodes visited, the "
                               "battery used and left, the compute times")
         .def_property_readonly("status", [](const MissionReport& r) { return to_string(r.status); },
-                               "'completed', 'battery_exhausted', 'infeasible_start' or 'in_progress'")
+                               "'completed', 'battery_exhausted', 'infeasible_start', 'in_progress' or 'aborted' (lost)")
         .def_readonly("message", &MissionReport::message, "Why the mission ended as it did, when not completed")
         .def_property_readonly("policy", [](const MissionReport& r) { return to_string(r.policy); },
                                "The re-routing policy flown")

@@ -17,7 +17,9 @@ void bind_optimizer(py::module_& m);
 void bind_reference_planner(py::module_& m);
 void bind_local_planner(py::module_& m);
 void bind_route_planner(py::module_& m);
+void bind_fleet_planner(py::module_& m);
 void bind_mission(py::module_& m);
+void bind_fleet_mission(py::module_& m);
 void bind_zermelo(py::module_& m);
 
 PYBIND11_MODULE(_core, m) {
@@ -35,6 +37,8 @@ PYBIND11_MODULE(_core, m) {
     bind_reference_planner(m);
     bind_local_planner(m);
     bind_route_planner(m);
+    bind_fleet_planner(m);
     bind_mission(m);
+    bind_fleet_mission(m);
     bind_zermelo(m);
 }

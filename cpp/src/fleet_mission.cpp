@@ -30,6 +30,7 @@ FleetSupervisor::FleetSupervisor(const OperatingGraph& graph, const CurrentField
     owner_.assign(n, -1);
     collector_.assign(n, -1);
     offered_.assign(n, 0);
+    offered_by_.assign(n, -1);
     tried_.assign(vehicles_.size(), std::vector<char>(n, 0));
     lost_.assign(vehicles_.size(), 0);
     for (std::size_t k = 0; k < vehicles_.size(); ++k) {
@@ -126,8 +127,12 @@ const LocalPath& FleetSupervisor::plan_next_leg(int vehicle) {
 
 std::vector<int> FleetSupervisor::claimed_for(int k) const {
     std::vector<int> claimed;
-    for (std::size_t v = 0; v < owner_.size(); ++v)
-        if ((owner_[v] >= 0 && owner_[v] != k) || collector_[v] >= 0) claimed.push_back(static_cast<int>(v));
+    for (std::size_t v = 0; v < owner_.size(); ++v) {
+        const bool others = owner_[v] >= 0 && owner_[v] != k;
+        // Without re-allocation a node given up stays with the vehicle that gave it up.
+        const bool kept_back = !options_.reallocate && offered_[v] && offered_by_[v] != k;
+        if (others || kept_back || collector_[v] >= 0) claimed.push_back(static_cast<int>(v));
+    }
     return claimed;
 }
 
@@ -139,6 +144,7 @@ std::vector<int> FleetSupervisor::take_ownership(int k) {
         if (owner_[v] == k && collector_[v] < 0 && !on.count(static_cast<int>(v))) {
             owner_[v] = -1;  // given up: offered to the others
             offered_[v] = graph_.scores()(static_cast<Eigen::Index>(v)) > 0.0;
+            offered_by_[v] = k;
         }
     std::vector<int> taken;
     for (int v : ahead) {
@@ -156,6 +162,7 @@ void FleetSupervisor::release(int k) {
         if (owner_[v] == k && collector_[v] < 0) {
             owner_[v] = -1;
             offered_[v] = graph_.scores()(static_cast<Eigen::Index>(v)) > 0.0;
+            offered_by_[v] = k;
         }
 }
 

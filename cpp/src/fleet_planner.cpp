@@ -42,6 +42,7 @@ public:
         : contexts_(contexts), scores_(std::move(scores)), objective_(objective) {
         const std::size_t n = scores_.size();
         excluded_.assign(n, 0);
+        position_.assign(contexts_.size(), std::vector<int>(n, -1));
         reachable_.assign(n, 0);
         for (const auto& c : contexts_)
             for (int v : c.reachable()) reachable_[static_cast<std::size_t>(v)] = 1;
@@ -100,7 +101,15 @@ public:
         if (walks < 2 || expired()) return false;
         constexpr double kTiny = 1e-9;
         std::vector<std::vector<int>> stops(walks);
-        for (std::size_t k = 0; k < walks; ++k) stops[k] = contexts_[k].stops(f.walks[k]);
+        // Where each node is a stop of each walk (-1: not), kept for the stops only.
+        auto index = [&](std::size_t k, int value) {
+            for (std::size_t q = 0; q < stops[k].size(); ++q)
+                position_[k][static_cast<std::size_t>(stops[k][q])] = value < 0 ? -1 : static_cast<int>(q);
+        };
+        for (std::size_t k = 0; k < walks; ++k) {
+            stops[k] = contexts_[k].stops(f.walks[k]);
+            index(k, 0);
+        }
         auto leg = [&](std::size_t k, int a, int b) { return contexts_[k].leg_time(a, b); };
         auto fits = [&](std::size_t k, const detail::Walk& w) { return w.time <= contexts_[k].budget() * (1 + 1e-12); };
         auto credited = [&](std::size_t k, int v) { return f.owner[static_cast<std::size_t>(v)] == static_cast<int>(k); };
@@ -114,10 +123,39 @@ public:
             if (!(wa.time + wb.time < before - kTiny)) return false;
             f.walks[a] = wa;
             f.walks[b] = wb;
+            index(a, -1);
+            index(b, -1);
             stops[a] = std::move(sa);
             stops[b] = std::move(sb);
+            index(a, 0);
+            index(b, 0);
             credit(f);
             return true;
+        };
+        // The stops of walk a a move of v may go next to: all of them when the search scans
+        // everything; else the other walks' stops among v's nearest, found once per v through the
+        // walk credited with each (every gap of every walk cost a search per leg on long routes).
+        std::vector<std::size_t> candidates;
+        std::vector<std::pair<std::size_t, std::size_t>> near_pairs;  // (walk, place) near v
+        auto find_near = [&](std::size_t b, int v) {
+            near_pairs.clear();
+            if (contexts_[b].scans_everything()) return;
+            for (int c : contexts_[b].near_nodes(v)) {
+                const int a = f.owner[static_cast<std::size_t>(c)];
+                if (a < 0 || a == static_cast<int>(b)) continue;
+                const int q = position_[static_cast<std::size_t>(a)][static_cast<std::size_t>(c)];
+                if (q >= 0) near_pairs.push_back({static_cast<std::size_t>(a), static_cast<std::size_t>(q)});
+            }
+        };
+        auto near_stops = [&](std::size_t a, int v) {
+            candidates.clear();
+            if (!contexts_[a].can_reach(v)) return;
+            if (contexts_[a].scans_everything()) {
+                for (std::size_t q = 0; q < stops[a].size(); ++q) candidates.push_back(q);
+                return;
+            }
+            for (const auto& [w, q] : near_pairs)
+                if (w == a) candidates.push_back(q);
         };
         for (std::size_t b = 0; b < walks; ++b)
             for (std::size_t p = 1; p + 1 < stops[b].size(); ++p) {
@@ -126,16 +164,19 @@ public:
                 const std::vector<int>& sb = stops[b];
                 const double saving = leg(b, sb[p - 1], v) + leg(b, v, sb[p + 1]) - leg(b, sb[p - 1], sb[p + 1]);
                 bool moved = false;
+                find_near(b, v);
                 for (std::size_t a = 0; a < walks && !moved; ++a) {
-                    if (a == b) continue;
+                    if (a == b || (!contexts_[b].scans_everything() && near_pairs.empty())) continue;
                     const std::vector<int>& sa = stops[a];
-                    // Relocation: v to the cheapest gap of walk a.
+                    near_stops(a, v);
+                    // Relocation: v to the cheapest of those gaps of walk a.
                     double cheapest = std::numeric_limits<double>::infinity();
                     std::size_t at = 0;
-                    for (std::size_t q = 0; q + 1 < sa.size(); ++q) {
-                        const double d = leg(a, sa[q], v) + leg(a, v, sa[q + 1]) - leg(a, sa[q], sa[q + 1]);
-                        if (d < cheapest) cheapest = d, at = q + 1;
-                    }
+                    for (std::size_t c : candidates)
+                        for (std::size_t q = c > 0 ? c - 1 : 0; q <= c && q + 1 < sa.size(); ++q) {
+                            const double d = leg(a, sa[q], v) + leg(a, v, sa[q + 1]) - leg(a, sa[q], sa[q + 1]);
+                            if (d < cheapest || (d == cheapest && q + 1 < at)) cheapest = d, at = q + 1;
+                        }
                     if (cheapest < saving - kTiny && f.walks[a].time + cheapest <= contexts_[a].budget() * (1 + 1e-12)) {
                         std::vector<int> new_a = sa, new_b = sb;
                         new_a.insert(new_a.begin() + static_cast<std::ptrdiff_t>(at), v);
@@ -146,7 +187,8 @@ public:
                         }
                     }
                     // Swap: v takes the place of a stop u of walk a, u takes v's.
-                    for (std::size_t q = 1; q + 1 < sa.size(); ++q) {
+                    for (std::size_t q : candidates) {
+                        if (q == 0 || q + 1 >= sa.size()) continue;
                         const int u = sa[q];
                         if (!credited(a, u)) continue;
                         const double da = leg(a, sa[q - 1], v) + leg(a, v, sa[q + 1]) - leg(a, sa[q - 1], u) - leg(a, u, sa[q + 1]);
@@ -169,6 +211,7 @@ public:
                     --p;  // the stop now at p is new
                 }
             }
+        for (std::size_t k = 0; k < walks; ++k) index(k, -1);
         const std::vector<int> insertion_only;
         for (std::size_t k = 0; k < walks; ++k)
             if (gave[k]) improve(f, k, 1.0, {}, &insertion_only);
@@ -248,7 +291,8 @@ public:
             if (!others_first) refill_kicked();
             for (std::size_t k : others) improve(trial, k, detail::RouteContext::refill_greed(rng), {}, &receiver_focus);
             if (others_first) refill_kicked();
-            trade(trial);
+            // Trades only save time: worth their cost on a trial that scores as much as the current fleet.
+            if (trial.score >= current.score) trade(trial);
             // Walk on from a better fleet, or now and then from any; back to the best after a streak.
             if (better(trial, current) || rng.uniform01() < 0.1) current = trial;
             if (better(current, best)) {
@@ -278,6 +322,7 @@ private:
     RouteObjective objective_;
     std::vector<char> excluded_;
     std::vector<char> reachable_;  ///< nodes some vehicle can reach
+    std::vector<std::vector<int>> position_;  ///< trade(): per walk, each node's place among its stops, -1 none
     double reachable_score_ = 0.0;
     double total_budget_ = 0.0;
     double tie_weight_ = 0.0;

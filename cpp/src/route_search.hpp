@@ -91,6 +91,12 @@ public:
     std::vector<int> stops(const Walk& walk) const { return stops_of(walk); }
     bool walk_through_stops(const std::vector<int>& stops, Walk& out) const { return expand(stops, out); }
     double leg_time(int a, int b) const { return leg(a, b); }
+    /// Whether the local search tries every node everywhere (few reachable nodes), and else the
+    /// nodes it tries next to v: its nearest by time.
+    bool scans_everything() const { return full_scan_; }
+    /// Whether v can lie on a route within the budget (it is in reachable()).
+    bool can_reach(int v) const { return position_[static_cast<std::size_t>(v)] >= 0; }
+    const std::vector<int>& near_nodes(int v) const { return near(v); }
     /// Sets walk.score to the scores of its distinct nodes as now counted.
     void rescore(Walk& walk) const { walk.score = walk_score(walk.nodes); }
 

@@ -481,6 +481,31 @@ class Route:
     progress: list[RouteProgress]
 
 def _plan_route(graph: OperatingGraph, request: RouteRequest, options: RoutePlannerOptions) -> Route: ...
+
+class FleetRequest:
+    vehicles: list[RouteRequest]
+    collected: list[int]
+    def __init__(self) -> None: ...
+
+class FleetPlannerOptions:
+    objective: str
+    kicks: int
+    restarts: int
+    patience: int
+    time_limit: float
+    seed: int
+    def __init__(self) -> None: ...
+
+class FleetPlan:
+    routes: list[Route]
+    score: float
+    owner: list[int]
+    seed: int
+    wall_time: float
+    progress: list[RouteProgress]
+
+def _plan_fleet(graph: OperatingGraph, request: FleetRequest, options: FleetPlannerOptions) -> FleetPlan: ...
+def _check_fleet(graph: OperatingGraph, routes: Sequence[Sequence[int]], request: FleetRequest) -> str: ...
 def expected_edge_times(
     graph: OperatingGraph, vehicle: Vehicle, *, cost_model: str = "physical", field: Optional[CurrentField] = None,
     delays: Optional[ArrayLike] = None,
@@ -496,6 +521,54 @@ def dropped_edges(
 ) -> list[DroppedEdge]: ...
 def check_route(graph: OperatingGraph, nodes: Sequence[int], request: RouteRequest) -> str: ...
 def route_time_fit_cost(route_time: float, battery_time: float) -> float: ...
+
+class FleetVehicle:
+    vehicle: Vehicle
+    battery_time: float
+    start: int
+    target: int
+    options: MissionOptions
+    def __init__(self) -> None: ...
+
+class VehicleLoss:
+    vehicle: int
+    time: float
+    def __init__(self, vehicle: int, time: float) -> None: ...
+
+class FleetMissionOptions:
+    planner: FleetPlannerOptions
+    reallocate: bool
+    losses: list[VehicleLoss]
+    def __init__(self) -> None: ...
+
+class ReallocationRecord:
+    vehicle: int
+    at_node: int
+    time: float
+    reason: str
+    taken: list[int]
+
+class FleetReport:
+    vehicles: list[MissionReport]
+    first_plan: FleetPlan
+    reallocations: list[ReallocationRecord]
+    lost: list[bool]
+    collector: list[int]
+    score: float
+
+class FleetSupervisor:
+    size: int
+    def __init__(self, graph: OperatingGraph, field: CurrentField, vehicles: Sequence[FleetVehicle],
+                 options: FleetMissionOptions = ...) -> None: ...
+    def done(self, vehicle: Optional[int] = None) -> bool: ...
+    def next_vehicle(self) -> int: ...
+    def plan_next_leg(self, vehicle: int) -> LocalPath: ...
+    def report_leg(self, vehicle: int, measured_time: float) -> None: ...
+    def lose(self, vehicle: int, reason: str = "lost") -> None: ...
+    def current_node(self, vehicle: int) -> int: ...
+    def clock(self, vehicle: int) -> float: ...
+    def report(self) -> FleetReport: ...
+    def run(self, truth: CurrentField) -> FleetReport: ...
 
 class MissionOptions:
     route: RoutePlannerOptions

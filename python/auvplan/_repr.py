@@ -17,6 +17,10 @@ _IDENTIFYING = {
     "BrysonHoField": (),
     "CurrentField": (),
     "CurvilinearCurrentField": ("px", "t"),
+    "FleetPlan": ("score", "routes", "wall_time"),
+    "FleetReport": ("score", "vehicles", "lost"),
+    "FleetSupervisor": ("size",),
+    "FleetRequest": ("vehicles", "collected"),
     "GridCurrentField": ("x", "y", "z", "t"),
     "IterationLog": ("iteration", "best"),
     "LambVortexField": ("centers", "circulations"),
@@ -30,12 +34,14 @@ _IDENTIFYING = {
     "ObstructedField": ("field", "obstacles"),
     "OperatingGraph": ("n_nodes", "n_edges"),
     "PathStates": ("time",),
+    "ReallocationRecord": ("vehicle", "at_node", "time", "taken"),
     "RerouteRecord": ("at_node", "remaining_time", "reason", "old_route", "new_route"),
     "RouteRequest": ("start", "target", "budget", "edge_times", "removed_edges", "collected"),
     "SolverSettings": ("foa", "nlopt"),
+    "VehicleLoss": ("vehicle", "time"),
 }
 
-_OPTIONS = ("FireflyOptions", "NloptOptions", "LocalPathOptions", "LocalPathProblemOptions", "MapBounds",
+_OPTIONS = ("FireflyOptions", "FleetMissionOptions", "FleetPlannerOptions", "FleetVehicle", "NloptOptions", "LocalPathOptions", "LocalPathProblemOptions", "MapBounds",
             "MissionOptions", "PathCostOptions", "ReferencePlannerOptions", "RoutePlannerOptions")
 
 

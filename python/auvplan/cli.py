@@ -38,6 +38,23 @@ def _parser() -> argparse.ArgumentParser:
                         "and the flown legs (needs plotly: pip install 'auvplan[plots]')")
     m.add_argument("--allow-outside", action="store_true",
                    help="let the scenario name files outside its own folder")
+    f = sub.add_parser("fleet", help="plan and fly a fleet mission; a table of legs per vehicle and a JSON report",
+                       description="Plan and fly a fleet mission (a scenario with [[vehicle]] tables): the first "
+                                   "allocation, then each vehicle flown by its policy, re-allocating offered nodes at "
+                                   "the nodes vehicles arrive at. Prints a table of legs per vehicle; writes "
+                                   "report.json, legs_K.csv per vehicle (and vehicle_K.geojson for geographic data) "
+                                   "to --out.")
+    f.add_argument("scenario", type=Path, help="a scenario TOML file with [[vehicle]] tables")
+    f.add_argument("--seed", type=int, default=None, help="the scenario's seed and the planners' (default: the file's)")
+    f.add_argument("--no-reallocate", action="store_true",
+                   help="offered nodes (a late or lost vehicle's) stay unserved (default: the scenario's "
+                        "fleet_reallocate)")
+    f.add_argument("--out", type=Path, help="folder for report.json, legs_K.csv and vehicle_K.geojson (created; "
+                   "existing files are not overwritten)")
+    f.add_argument("--force", action="store_true", help="overwrite existing files in --out")
+    f.add_argument("--html", action="store_true",
+                   help="also write vehicle_K.html into --out: each vehicle's interactive map (needs plotly)")
+    f.add_argument("--allow-outside", action="store_true", help="let the scenario name files outside its own folder")
     r = sub.add_parser("reproduce", help="the paper's experiment: seeded missions, summary and figures",
                        description="Fly --missions missions of the paper's scenario (seeds --seed, --seed + 1, ...) "
                                    "and write summary.json, missions.csv, report.md and Figs. 2-7 into --out.")
@@ -153,6 +170,72 @@ def _mission(args: argparse.Namespace) -> int:
     return 0 if report.status != "infeasible_start" else 1
 
 
+def _fleet(args: argparse.Namespace) -> int:
+    from . import export
+    from ._files import write_atomic
+    from .fleet_mission import fleet_report_to_dict, run_fleet_mission
+    from .report import legs_table
+    from .scenario import Scenario
+
+    if args.seed is not None and args.seed < 0:
+        print(f"auvplan fleet: --seed {args.seed}: must be non-negative", file=sys.stderr)
+        return 2
+    if args.html and args.out is None:
+        print("auvplan fleet: --html writes vehicle_K.html into --out; give --out DIR", file=sys.stderr)
+        return 2
+    if args.html and importlib.util.find_spec("plotly") is None:
+        print("auvplan fleet: --html needs plotly: pip install 'auvplan[plots]'", file=sys.stderr)
+        return 2
+    if args.out is not None and args.out.exists() and not args.out.is_dir():
+        print(f"auvplan fleet: --out {args.out}: is a file; --out names a folder", file=sys.stderr)
+        return 2
+    scenario = Scenario.load(args.scenario, allow_outside=args.allow_outside)
+    if args.seed is not None:
+        scenario.seed = args.seed
+    if not scenario.vehicles:
+        print(f"auvplan fleet: {args.scenario} has no [[vehicle]] tables (auvplan mission flies one vehicle)",
+              file=sys.stderr)
+        return 2
+    k_all = range(len(scenario.vehicles))
+    if args.out is not None:
+        names_out = ["report.json"] + [f"legs_{k}.csv" for k in k_all] + [f"vehicle_{k}.geojson" for k in k_all] + \
+                    [f"vehicle_{k}.html" for k in k_all]
+        existing = [args.out / f for f in names_out if (args.out / f).exists()]
+        if existing and not args.force:
+            print(f"auvplan fleet: {existing[0]} exists; choose another --out or pass --force", file=sys.stderr)
+            return 2
+    report = run_fleet_mission(scenario, seed=scenario.seed, reallocate=False if args.no_reallocate else None)
+    names = scenario.node_names()
+    for k, m in enumerate(report.vehicles):
+        print(f"vehicle {k}: {m.status}{' (lost)' if report.lost[k] else ''}")
+        print(legs_table(m, names))
+        print()
+    data = fleet_report_to_dict(report, names=names)
+    print(f"fleet: {data['status']}, score {report.score:g} (first allocation {report.first_plan.score:g}), "
+          f"{len(report.reallocations)} re-allocations")
+    if args.out is not None:
+        args.out.mkdir(parents=True, exist_ok=True)
+        write_atomic(args.out / "report.json", json.dumps(data, indent=2) + "\n")
+        written = [args.out / "report.json"]
+        frame = scenario.frame()
+        graph = scenario.graph() if frame is not None or args.html else None
+        for k, m in enumerate(report.vehicles):
+            export.legs_to_csv(m, names=names, path=args.out / f"legs_{k}.csv", overwrite=True)
+            written.append(args.out / f"legs_{k}.csv")
+            if frame is not None:
+                export.report_to_geojson(graph, m, frame, names=names, path=args.out / f"vehicle_{k}.geojson",
+                                         overwrite=True)
+                written.append(args.out / f"vehicle_{k}.geojson")
+            if args.html:
+                from .mission_map import mission_map
+
+                mission_map(graph, m, field=scenario.truth_field(), frame=frame, names=names,
+                            path=args.out / f"vehicle_{k}.html", overwrite=True)
+                written.append(args.out / f"vehicle_{k}.html")
+        print("written: " + ", ".join(map(str, written)))
+    return 1 if all(m.status == "infeasible_start" for m in report.vehicles) else 0
+
+
 # What reaches the top of a command: bad input (exit status 2), a run that failed (1), or an
 # interrupt (130). One line on stderr each, the traceback only with --debug.
 _BAD_INPUT = (ValueError, TypeError, KeyError, IndexError, AttributeError, OverflowError, RecursionError,
@@ -203,6 +286,8 @@ def _run(args: argparse.Namespace, parser: argparse.ArgumentParser) -> int:
         return 0
     if args.command == "mission":
         return _mission(args)
+    if args.command == "fleet":
+        return _fleet(args)
     if args.command == "reproduce":
         return _reproduce(args)
     if args.command == "batch":

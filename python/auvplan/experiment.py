@@ -295,12 +295,37 @@ def _one_mission(scenario_toml: str, k: int, base: Optional[str] = None, allow_o
         scenario._base = Path(base)
         scenario._allow_outside = allow_outside
     scenario.seed += k
+    if scenario.vehicles:
+        return _one_fleet_mission(scenario, k)
     report = run_mission(scenario, seed=scenario.seed)
     data = report_to_dict(report)
     row = {key: data[key] for key in ("visited", "route_time", "battery_time", "remaining_time", "route_compute_time",
                                       "path_compute_time", "status")}
     row["reroutes"] = len(report.reroutes)
     row["seed"] = scenario.seed
+    return {"mission": k, **row, "report": data}
+
+
+def _one_fleet_mission(scenario: Scenario, k: int) -> Dict[str, Any]:
+    """Mission k of a fleet batch, in the same row as a single vehicle's: the nodes the fleet
+    collected, the longest vehicle's time, the batteries and the time left (of the vehicles not
+    lost) summed, the fleet's status; the whole fleet report beside it."""
+    from .fleet_mission import fleet_report_to_dict, run_fleet_mission
+
+    report = run_fleet_mission(scenario, seed=scenario.seed)
+    data = fleet_report_to_dict(report)
+    flying = [m for m, lost in zip(report.vehicles, report.lost) if not lost]
+    row = {
+        "visited": data["collected"],
+        "route_time": max(m.route_time for m in report.vehicles),
+        "battery_time": sum(m.battery_time for m in report.vehicles),
+        "remaining_time": sum(m.remaining_time for m in flying),
+        "route_compute_time": sum(m.route_compute_time for m in report.vehicles),
+        "path_compute_time": sum(m.path_compute_time for m in report.vehicles),
+        "status": data["status"],
+        "reroutes": sum(len(m.reroutes) for m in report.vehicles),
+        "seed": scenario.seed,
+    }
     return {"mission": k, **row, "report": data}
 
 

@@ -127,6 +127,14 @@ class Scenario:
     #: route_time_limit, path_solver, path_iterations, ...; see run_mission): the TOML table
     #: [planners]. run_mission's own options override them.
     planners: dict = dataclasses.field(default_factory=dict)
+    #: A fleet: one table per vehicle (TOML [[vehicle]]), each with any of start and target (a node
+    #: index, or a waypoint's name; default the scenario's start and target), battery_time (s) and
+    #: speed_knots (default the scenario's), policy (default the scenario's) and lost_at (s: the
+    #: vehicle is lost then, an event of the simulated mission). Empty: one vehicle, run_mission.
+    vehicles: list = dataclasses.field(default_factory=list)
+    #: A fleet's offered nodes (a late vehicle's, a lost one's) are re-planned for by the others at
+    #: their next arrivals; false: they stay unserved.
+    fleet_reallocate: bool = True
 
     @staticmethod
     def paper(seed: int = 0) -> Scenario:
@@ -197,6 +205,12 @@ class Scenario:
             if isinstance(value, (list, dict)) or not isinstance(value, (str, bool, int, float)):
                 raise ValueError(f"planners.{name} = {_options.shown(value)}: must be a number, a string or true/false")
         mission_options(self, 0, self.planners, "the scenario's [planners]", planners_only=True)  # names, values
+        if not isinstance(self.fleet_reallocate, bool):
+            raise ValueError(f"fleet_reallocate = {_options.shown(self.fleet_reallocate)}: must be true or false")
+        if not isinstance(self.vehicles, list):
+            raise ValueError(f"vehicles = {_options.shown(self.vehicles)}: must be a list of [[vehicle]] tables")
+        for k, entry in enumerate(self.vehicles):
+            _check_vehicle_entry(self, k, entry)
         if self.currents and self.forecast_error:
             raise ValueError(f"forecast_error = {self.forecast_error}: the forecast-error model perturbs the "
                              "synthetic vortices; with a currents file the forecast is the data (set it to 0)")
@@ -430,10 +444,12 @@ class Scenario:
         """The scenario as TOML text (every setting, under [scenario]); from_toml reads it back."""
         lines = ["# auvplan scenario", "[scenario]"]
         for f in dataclasses.fields(self):
-            if f.name != "planners":
+            if f.name not in ("planners", "vehicles"):
                 lines.append(f"{f.name} = {_toml_value(getattr(self, f.name))}")
         if self.planners:
             lines += ["", "[planners]"] + [f"{k} = {_toml_value(v)}" for k, v in self.planners.items()]
+        for entry in self.vehicles:
+            lines += ["", "[[vehicle]]"] + [f"{k} = {_toml_value(v)}" for k, v in entry.items()]
         return "\n".join(lines) + "\n"
 
     def save(self, path: Union[str, Path]) -> None:
@@ -456,12 +472,15 @@ class Scenario:
         if not isinstance(table, dict):
             raise ValueError("scenario: the file needs a [scenario] table")
         for name in data:
-            if name not in ("scenario", "planners"):
-                raise ValueError(f"scenario: unknown table [{name}]; known: [scenario], [planners]")
+            if name not in ("scenario", "planners", "vehicle"):
+                raise ValueError(f"scenario: unknown table [{name}]; known: [scenario], [planners], [[vehicle]]")
         planners = data.get("planners", {})
         if not isinstance(planners, dict):
             raise ValueError("planners: must be a table ([planners]) of run_mission options")
-        known = {f.name: f for f in dataclasses.fields(Scenario) if f.name != "planners"}
+        vehicles = data.get("vehicle", [])
+        if not isinstance(vehicles, list):
+            raise ValueError("vehicle: must be tables of vehicles ([[vehicle]], one per vehicle)")
+        known = {f.name: f for f in dataclasses.fields(Scenario) if f.name not in ("planners", "vehicles")}
         for name in table:
             if name not in known:
                 raise ValueError(f"scenario.{name}: unknown setting; known: {', '.join(known)}")
@@ -475,6 +494,7 @@ class Scenario:
                 raise ValueError(f"scenario.{name} = {_options.shown(value)}: must be {kind}")
             setattr(s, name, value)
         s.planners = dict(planners)
+        s.vehicles = [dict(v) if isinstance(v, dict) else v for v in vehicles]
         s.validate()
         return s
 
@@ -493,6 +513,35 @@ class Scenario:
         s._base = p.resolve().parent  # files named in it are relative to it
         s._allow_outside = bool(allow_outside)
         return s
+
+
+#: What a [[vehicle]] table may hold.
+VEHICLE_KEYS = ("start", "target", "battery_time", "speed_knots", "policy", "lost_at")
+
+
+def _check_vehicle_entry(scenario: Scenario, k: int, entry: Any) -> None:
+    name = f"vehicle[{k}]"
+    if not isinstance(entry, dict):
+        raise ValueError(f"{name} = {_options.shown(entry)}: must be a table ([[vehicle]])")
+    for key, value in entry.items():
+        if key not in VEHICLE_KEYS:
+            raise ValueError(f"{name}.{key}: unknown setting; known: {', '.join(VEHICLE_KEYS)}")
+        if key in ("start", "target"):
+            if isinstance(value, str):
+                if not scenario.waypoints:
+                    raise ValueError(f"{name}.{key} = {value!r}: a waypoint name needs waypoints; give a node index")
+            elif isinstance(value, bool) or not isinstance(value, int) or value < 0:
+                raise ValueError(f"{name}.{key} = {_options.shown(value)}: must be a node index or a waypoint name")
+            elif not scenario.waypoints and value >= scenario.n_nodes:
+                raise ValueError(f"{name}.{key} = {value}: unknown node (the graph has {scenario.n_nodes})")
+        elif key == "policy":
+            if value not in ("paper", "reserve", "robust"):
+                raise ValueError(f"{name}.policy = {_options.shown(value)}: must be 'paper', 'reserve' or 'robust'")
+        else:
+            low_ok = (lambda v: v >= 0) if key == "lost_at" else (lambda v: v > 0)
+            if isinstance(value, bool) or not isinstance(value, (int, float)) or not (math.isfinite(value) and low_ok(value)):
+                kind = "non-negative" if key == "lost_at" else "positive"
+                raise ValueError(f"{name}.{key} = {_options.shown(value)}: must be {kind} and finite")
 
 
 def mission_options(scenario: Scenario, seed: int, options: dict, context: str,

@@ -201,7 +201,18 @@ CASES = [
      r"route_kiks = 3: not an option of the scenario's \[planners\]"),
     ("M76", "a table a scenario does not have (a typo of [planners])",
      lambda t: _toml(t, "[scenario]\n[planner]\nroute_kicks = 3\n"),
-     r"scenario: unknown table \[planner\]; known: \[scenario\], \[planners\]"),
+     r"scenario: unknown table \[planner\]; known: \[scenario\], \[planners\], \[\[vehicle\]\]"),
+    ("M77", "a fleet vehicle's setting the [[vehicle]] table does not know",
+     lambda t: _toml(t, "[scenario]\n[[vehicle]]\nstart = 0\nbatery_time = 100.0\n"),
+     r"vehicle\[0\].batery_time: unknown setting; known: start, target, battery_time"),
+    ("M78", "a fleet vehicle whose start is not a node of the graph",
+     lambda t: _toml(t, "[scenario]\n[[vehicle]]\nstart = 400\n"),
+     r"vehicle\[0\].start = 400: unknown node \(the graph has 40\)"),
+    ("M79", "a fleet vehicle lost at a negative time",
+     lambda t: _toml(t, "[scenario]\n[[vehicle]]\nlost_at = -5.0\n"),
+     r"vehicle\[0\].lost_at = -5.0: must be non-negative and finite"),
+    ("M80", "a fleet without vehicles handed to plan_fleet",
+     lambda t: ap.plan_fleet(_graph(), []), r"vehicles = \[\]: a fleet needs at least one vehicle"),
 ]
 
 

@@ -41,7 +41,8 @@ struct FleetMissionOptions {
         return o;
     }();
     /// Offered nodes are re-planned for by the other vehicles at their next arrivals; false: a
-    /// node given up or left by a lost vehicle stays unserved (the comparison without re-allocation).
+    /// node given up, or left by a lost vehicle, stays out of the others' plans (the comparison
+    /// without re-allocation; only the vehicle that gave it up may plan for it again).
     bool reallocate = true;
     std::vector<VehicleLoss> losses;  ///< run()'s loss events
     void validate(int vehicles) const;
@@ -112,6 +113,7 @@ private:
     std::vector<int> owner_;       ///< per node: the vehicle serving it, -1 none
     std::vector<int> collector_;   ///< per node: who collected it, -1 not yet
     std::vector<char> offered_;    ///< per node: given up or left, not yet taken
+    std::vector<int> offered_by_;  ///< per node: the vehicle that gave it up last
     /// Per vehicle: the offered nodes, and the nodes on its route others collected, it re-planned for already.
     std::vector<std::vector<char>> tried_;
     std::vector<char> lost_;
