@@ -106,8 +106,10 @@ bench: python
 	$(VENV)/bin/python benchmarks/local_paths.py --obstacles
 	$(VENV)/bin/python benchmarks/coastal_mission.py
 	$(VENV)/bin/python benchmarks/routes.py
+	$(VENV)/bin/python benchmarks/fleet_routes.py
 	$(VENV)/bin/python benchmarks/survey_lines.py
 	$(VENV)/bin/python benchmarks/missions.py
+	$(VENV)/bin/python benchmarks/fleet_missions.py
 	$(VENV)/bin/python benchmarks/currents.py
 
 clean:

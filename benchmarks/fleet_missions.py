@@ -4,7 +4,7 @@ lost mid-mission in half of them, flown with re-allocation and without.
 Each mission: Scenario.paper(seed) with 60 waypoints in 10 km x 10 km, forecast_error 0.2 (the
 planners see perturbed vortices), the robust policy; three vehicles starting at the nodes nearest
 the south-west, north-west and south-east corners, all ending at the node nearest the north-east
-corner: the paper's vehicle with a 7 200 s battery, one at 4.5 kn, one with 6 000 s. In odd seeds one
+corner: the paper's vehicle with a 7 200 s battery, one with 6 000 s, one at 5 kn with 6 600 s. In odd seeds one
 vehicle (seed // 2 mod 3) is lost at a seeded time between 1 500 and 3 500 s. The same missions are
 flown with re-allocation (the others take the lost or late vehicle's nodes at their next arrivals)
 and without.
@@ -40,8 +40,8 @@ def scenario(seed: int) -> ap.Scenario:
         return int(np.argmin(np.hypot(p[:, 0] - x, p[:, 1] - y)))
 
     starts = [nearest(0, 0), nearest(0, s.extent_y), nearest(s.extent_x, 0)]
-    s.vehicles = [dict(start=starts[0]), dict(start=starts[1], speed_knots=4.5),
-                  dict(start=starts[2], battery_time=6000.0)]
+    s.vehicles = [dict(start=starts[0]), dict(start=starts[1], battery_time=6000.0),
+                  dict(start=starts[2], speed_knots=5.0, battery_time=6600.0)]
     if seed % 2 == 1:
         rng = np.random.default_rng(seed)
         s.vehicles[(seed // 2) % 3]["lost_at"] = float(rng.uniform(1500.0, 3500.0))
@@ -91,7 +91,7 @@ def main():
              f"Produced by `python benchmarks/fleet_missions.py --missions {args.missions}` (auvplan {ap.__version__}, "
              f"Python {platform.python_version()}, {args.workers} workers, {wall:.0f} s).", "",
              "Scenario.paper(seed) with 60 waypoints, forecast_error 0.2, robust policy; three vehicles (the paper's "
-             "vehicle with 7 200 s, one at 4.5 kn, one with 6 000 s) from three corners to the north-east one; in odd "
+             "vehicle with 7 200 s, one with 6 000 s, one at 5 kn with 6 600 s) from three corners to the north-east one; in odd "
              "seeds one vehicle lost at a seeded time in 1 500-3 500 s. The same missions flown with and without "
              "re-allocation.", "",
              "| missions | re-allocation | vehicles exhausted | mean fleet score | mean battery use (completed) | "

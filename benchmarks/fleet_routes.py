@@ -202,7 +202,7 @@ def scale_section(quick: bool):
         edge_times = ap.expected_edge_times(graph, vehicle, cost_model="paper")
         for k in (3, 10):
             total = float(edge_times[:, 0].sum())
-            home = max(ap.plan_route(graph, s, n - 1, 1e12, edge_times=edge_times).shortest_time for s in range(k))
+            home = max(graph.shortest_times(s, edge_times)[n - 1] for s in range(k))
             battery = home + 0.5 * total / k / 4  # a route of about an eighth of the edges' time per vehicle
             vehicles = [dict(start=s, target=n - 1, budget=battery, edge_times=edge_times) for s in range(k)]
             t0 = time.perf_counter()

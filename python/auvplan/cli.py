@@ -43,7 +43,8 @@ def _parser() -> argparse.ArgumentParser:
                                    "allocation, then each vehicle flown by its policy, re-allocating offered nodes at "
                                    "the nodes vehicles arrive at. Prints a table of legs per vehicle; writes "
                                    "report.json, legs_K.csv per vehicle (and vehicle_K.geojson for geographic data) "
-                                   "to --out.")
+                                   "to --out, with the figures fleet.png and fleet_battery.png when matplotlib is "
+                                   "installed.")
     f.add_argument("scenario", type=Path, help="a scenario TOML file with [[vehicle]] tables")
     f.add_argument("--seed", type=int, default=None, help="the scenario's seed and the planners' (default: the file's)")
     f.add_argument("--no-reallocate", action="store_true",
@@ -198,8 +199,8 @@ def _fleet(args: argparse.Namespace) -> int:
         return 2
     k_all = range(len(scenario.vehicles))
     if args.out is not None:
-        names_out = ["report.json"] + [f"legs_{k}.csv" for k in k_all] + [f"vehicle_{k}.geojson" for k in k_all] + \
-                    [f"vehicle_{k}.html" for k in k_all]
+        names_out = ["report.json", "fleet.png", "fleet_battery.png"] + [f"legs_{k}.csv" for k in k_all] + \
+                    [f"vehicle_{k}.geojson" for k in k_all] + [f"vehicle_{k}.html" for k in k_all]
         existing = [args.out / f for f in names_out if (args.out / f).exists()]
         if existing and not args.force:
             print(f"auvplan fleet: {existing[0]} exists; choose another --out or pass --force", file=sys.stderr)
@@ -232,6 +233,16 @@ def _fleet(args: argparse.Namespace) -> int:
                 mission_map(graph, m, field=scenario.truth_field(), frame=frame, names=names,
                             path=args.out / f"vehicle_{k}.html", overwrite=True)
                 written.append(args.out / f"vehicle_{k}.html")
+        if importlib.util.find_spec("matplotlib") is not None:  # the figures when matplotlib is there
+            import matplotlib
+
+            matplotlib.use("Agg")
+            from . import plots
+
+            graph = graph if graph is not None else scenario.graph()
+            plots.plot_fleet(graph, report, names=names, save=str(args.out / "fleet.png"))
+            plots.plot_fleet_battery(report, save=str(args.out / "fleet_battery.png"))
+            written += [args.out / "fleet.png", args.out / "fleet_battery.png"]
         print("written: " + ", ".join(map(str, written)))
     return 1 if all(m.status == "infeasible_start" for m in report.vehicles) else 0
 

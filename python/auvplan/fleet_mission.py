@@ -95,8 +95,14 @@ def fleet_report_to_dict(report: _core.FleetReport, names: Optional[Sequence[str
 
 
 def fleet_status(report: _core.FleetReport) -> str:
-    """'completed' when every vehicle not lost reached its target; else the first other status."""
+    """'battery_exhausted' when a vehicle ran out; 'infeasible_start' when none could set out;
+    else 'completed' (every vehicle that set out and was not lost reached its target)."""
+    statuses = [m.status for m in report.vehicles]
+    if "battery_exhausted" in statuses:
+        return "battery_exhausted"
+    if all(s == "infeasible_start" for s in statuses):
+        return "infeasible_start"
     for m, lost in zip(report.vehicles, report.lost):
-        if not lost and m.status != "completed":
+        if not lost and m.status not in ("completed", "infeasible_start"):
             return m.status
     return "completed"

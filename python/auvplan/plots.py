@@ -340,3 +340,74 @@ def plot_routes(
         ax.legend(handles=handles + keys, loc="upper left", bbox_to_anchor=(1.02, 1.0), borderaxespad=0.0,
                   fontsize=8)
     return _finish(fig, save)
+
+
+def plot_fleet(
+    graph: _core.OperatingGraph,
+    report: Any,
+    *,
+    names: Optional[Sequence[str]] = None,
+    field: Optional[_core.CurrentField] = None,
+    ax: Any = None,
+    save: Optional[str] = None,
+):
+    """A fleet mission on the map (a FleetReport): the operating graph, each vehicle's flown track in
+    a colour of its own (start a circle, end a square, a lost vehicle's last node a cross), and the
+    re-allocations: a star where a vehicle re-planned for offered nodes, a ring in its colour round
+    each node it took over."""
+    plt = _pyplot()
+    fig = ax.figure if ax is not None else plt.subplots(figsize=(9, 6.5))[0]
+    ax = ax if ax is not None else fig.axes[0]
+    plot_routes(graph, [], names=names, field=field, ax=ax)
+    pos = graph.positions
+    colours = plt.get_cmap("tab10").colors
+    from matplotlib.lines import Line2D
+
+    for k, (m, lost) in enumerate(zip(report.vehicles, report.lost)):
+        colour = colours[k % len(colours)]
+        nodes = list(m.visited)
+        p = pos[nodes]
+        state = "lost" if lost else m.status.replace("_", " ")
+        ax.plot(p[:, 0], p[:, 1], "-", color=colour, lw=2.0, zorder=4, label=f"vehicle {k} ({state})")
+        ax.plot(p[0, 0], p[0, 1], "o", ms=9, color=colour, zorder=10)
+        ax.plot(p[-1, 0], p[-1, 1], "x" if lost else "s", ms=10, mew=2.5, color=colour, zorder=10)
+    for r in report.reallocations:
+        colour = colours[r.vehicle % len(colours)]
+        ax.plot(pos[r.at_node, 0], pos[r.at_node, 1], "*", ms=14, color=colour, mec="k", mew=0.6, zorder=12)
+        for v in r.taken:
+            ax.plot(pos[v, 0], pos[v, 1], "o", ms=15, mfc="none", mec=colour, mew=2.0, zorder=11)
+    handles, _ = ax.get_legend_handles_labels()
+    keys = [Line2D([], [], marker="o", ls="", color="0.3", ms=8, label="start"),
+            Line2D([], [], marker="s", ls="", color="0.3", ms=8, label="end (the target)"),
+            Line2D([], [], marker="x", ls="", color="0.3", ms=8, mew=2.5, label="lost here")]
+    if report.reallocations:
+        keys += [Line2D([], [], marker="*", ls="", color="0.6", mec="k", ms=12, label="re-allocated here"),
+                 Line2D([], [], marker="o", ls="", mfc="none", mec="0.3", ms=12, mew=2, label="node taken over")]
+    ax.legend(handles=handles + keys, loc="upper left", bbox_to_anchor=(1.02, 1.0), borderaxespad=0.0, fontsize=8)
+    ax.set_title(f"Fleet mission: score {report.score:g} (first allocation {report.first_plan.score:g}), "
+                 f"{len(report.reallocations)} re-allocations")
+    return _finish(fig, save)
+
+
+def plot_fleet_battery(report: Any, *, ax: Any = None, save: Optional[str] = None):
+    """The battery each vehicle of a fleet mission (a FleetReport) has left over mission time: a step
+    at every leg's arrival, a lost vehicle's line ending in a cross; the zero line drawn."""
+    plt = _pyplot()
+    fig = ax.figure if ax is not None else plt.subplots(figsize=(8, 4.5))[0]
+    ax = ax if ax is not None else fig.axes[0]
+    colours = plt.get_cmap("tab10").colors
+    for k, (m, lost) in enumerate(zip(report.vehicles, report.lost)):
+        t = [0.0] + [leg.start_time + leg.actual_time for leg in m.legs]
+        left = [m.battery_time - x for x in t]
+        colour = colours[k % len(colours)]
+        state = "lost" if lost else m.status.replace("_", " ")
+        ax.plot(t, left, "-o", ms=3, color=colour, label=f"vehicle {k} ({state})")
+        if lost:
+            ax.plot(t[-1], left[-1], "x", ms=10, mew=2.5, color=colour)
+    ax.axhline(0.0, color="k", lw=0.8)
+    ax.set_xlabel("mission time (s)")
+    ax.set_ylabel("battery left (s)")
+    ax.set_ylim(bottom=min(0.0, ax.get_ylim()[0]))
+    ax.legend(fontsize=8)
+    ax.set_title("Battery left per vehicle")
+    return _finish(fig, save)
