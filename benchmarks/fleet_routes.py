@@ -129,7 +129,7 @@ def have_ortools() -> bool:
 
 def team_section(root: Path, quick: bool):
     if not root.is_dir():
-        return [f"## 1. Team orienteering (Chao, Golden & Wasil)", "",
+        return ["## 1. Team orienteering (Chao, Golden & Wasil)", "",
                 f"Skipped: {root} is not there (../shared/benchmarks/team_orienteering).", ""], []
     best = {row["instance"]: float(row["best_known"]) for row in csv.DictReader((root / "best_known.csv").open())}
     files = sorted(root.glob("p*.txt"), key=lambda p: [int(x) if x.isdigit() else x for x in p.stem[1:].split(".")])
@@ -154,7 +154,7 @@ def team_section(root: Path, quick: bool):
 
     lines = ["## 1. Team orienteering (Chao, Golden & Wasil)", "",
              f"{'A quick subset (budgets c, g, k, p) of the' if quick else 'All'} {len(rows)} instances of "
-             f"{'the' if quick else ''} ../shared/benchmarks/team_orienteering: 2-4 vehicles from node 0 to the last "
+             "../shared/benchmarks/team_orienteering: 2-4 vehicles from node 0 to the last "
              "node, each within tmax, unrounded Euclidean lengths; plan_fleet at default settings, seed 0, one core. "
              "Gap = (best known - auvplan) / best known. OR-Tools: routing with disjunctions and guided local search, "
              "given auvplan's wall time, at least 1 s. Every route re-checked from the coordinates.", "",
@@ -196,7 +196,7 @@ def scale_section(quick: bool):
              "ending at the last node, paper edge times; each battery fits the fastest path home plus a share of "
              "1/K of half the graph's edge time. Default settings, seed 0.", "",
              "| nodes | vehicles | battery (s) | score | of all | plan s |", "|---|---|---|---|---|---|"]
-    times = {}
+    times, collected = {}, {}
     for n in sizes:
         graph = ap.OperatingGraph.random(n_nodes=n, k_nearest=4, seed=n)
         edge_times = ap.expected_edge_times(graph, vehicle, cost_model="paper")
@@ -210,14 +210,20 @@ def scale_section(quick: bool):
             sec = time.perf_counter() - t0
             assert ap.check_fleet(graph, [r.nodes for r in plan.routes], vehicles) == ""
             times[(n, k)] = sec
+            collected[(n, k)] = plan.score / graph.scores.sum()
             lines.append(f"| {n} | {k} | {battery:.0f} | {plan.score:g} | {plan.score / graph.scores.sum() * 100:.0f} % "
                          f"| {sec:.2f} |")
             print(f"scale n={n} K={k}: {plan.score:g} in {sec:.2f} s", flush=True)
+    lines.append("")
     for k in (3, 10):
-        ns = np.array(sizes, dtype=float)
-        ts = np.array([times[(n, k)] for n in sizes])
-        slope = np.polyfit(np.log(ns), np.log(ts), 1)[0]
-        lines.append(f"\n- {k} vehicles: time ~ n^{slope:.2f} (least squares over {', '.join(map(str, sizes))} nodes).")
+        # A fleet that collects every node stops at once (10 vehicles on 100 nodes): the growth is
+        # fitted over the sizes where it does not.
+        fitted = [n for n in sizes if collected[(n, k)] < 1.0]
+        steps = ", ".join(f"{a}-{b}: n^{math.log(times[(b, k)] / times[(a, k)]) / math.log(b / a):.2f}"
+                          for a, b in zip(fitted, fitted[1:]))
+        slope = np.polyfit(np.log(fitted), np.log([times[(n, k)] for n in fitted]), 1)[0] if len(fitted) > 1 else math.nan
+        lines.append(f"- {k} vehicles: time ~ n^{slope:.2f} (least squares over {', '.join(map(str, fitted))} nodes; "
+                     f"between sizes {steps}).")
     return lines + [""]
 
 

@@ -228,16 +228,17 @@ public:
 
     /// One chain: the walks built in `order` with insertion by score / detour^greed, then
     /// `kicks` kicks (fewer when stagnant).
-    Fleet chain(const std::vector<std::size_t>& order, double greed, int kicks, int patience, std::uint64_t seed,
-                const std::function<void(const Fleet&)>& on_better) {
+    Fleet chain(const std::vector<std::size_t>& order, double greed, bool spread, int kicks, int patience,
+                std::uint64_t seed, const std::function<void(const Fleet&)>& on_better) {
         const std::size_t vehicles = contexts_.size();
         Fleet best;
+        detail::Rng rng(seed);
         for (auto& c : contexts_) best.walks.push_back(c.fastest_walk());
+        if (spread) spread_out(best, order, rng);
         credit(best);
         for (std::size_t k : order) improve(best, k, greed, {}, nullptr);
         trade(best);
         if (on_better) on_better(best);
-        detail::Rng rng(seed);
         Fleet current = best, trial;
         std::vector<int> removed[2], focus[2];
         const std::vector<int> receiver_focus;  // insertion, then moves next to what it changed
@@ -305,6 +306,32 @@ public:
             if (kick - last_gain >= std::max<int>(patience, static_cast<int>(stops))) break;
         }
         return best;
+    }
+
+    /// Starts the walks in different regions (small graphs, whose legs are all known): each walk
+    /// through a seed node, the first drawn at random, each next the reachable node farthest from
+    /// the seeds so far. Sequential insertion alone lets the first vehicle take the best nodes
+    /// wherever they are, and no kick moves a whole fleet to a sectored split.
+    void spread_out(Fleet& f, const std::vector<std::size_t>& order, detail::Rng& rng) {
+        std::vector<int> seeds;
+        for (std::size_t k : order) {
+            const auto& c = contexts_[k];
+            if (!c.scans_everything() || c.reachable().empty()) return;
+            int pick = -1;
+            if (seeds.empty()) {
+                pick = c.reachable()[static_cast<std::size_t>(rng.index(c.reachable().size()))];
+            } else {
+                double farthest = -1.0;
+                for (int v : c.reachable()) {
+                    double nearest = std::numeric_limits<double>::infinity();
+                    for (int s : seeds) nearest = std::min(nearest, std::min(c.leg_time(s, v), c.leg_time(v, s)));
+                    if (nearest > farthest) farthest = nearest, pick = v;
+                }
+            }
+            if (pick < 0) return;
+            seeds.push_back(pick);
+            f.walks[k] = contexts_[k].walk_through(pick);
+        }
     }
 
     /// Lengthens every walk towards its battery (score_fill) without giving up a node.
@@ -419,7 +446,7 @@ FleetPlan plan_fleet(const OperatingGraph& graph, const FleetRequest& request, c
                 for (std::size_t i = order.size(); i > 1; --i)
                     std::swap(order[i - 1], order[static_cast<std::size_t>(rng.index(i))]);
             const std::uint64_t seed = rng.next();
-            Fleet f = search.chain(order, kGreed[c % 5], options.kicks / chains, options.patience, seed,
+            Fleet f = search.chain(order, kGreed[c % 5], c % 3 == 2, options.kicks / chains, options.patience, seed,
                                    [&](const Fleet& better) {
                                        if (best.walks.empty() || search.better(better, best)) record(better);
                                    });

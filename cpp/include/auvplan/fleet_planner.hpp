@@ -33,7 +33,8 @@ struct FleetPlannerOptions {
     /// 40 % of the kicks all of them), then the kicked routes and up to three others (which may
     /// take what was removed) are searched again, and stops move or swap between routes where
     /// that saves time (on trials that score as much as the current fleet); the kicks are shared
-    /// by `restarts` + 1 chains, each built in its own vehicle order and greed; a chain stops
+    /// by `restarts` + 1 chains, each built in its own vehicle order and greed (every third, on small
+    /// graphs, from walks through seed nodes spread far apart); a chain stops
     /// early after max(patience, the fleet's route nodes) kicks without a better fleet. On Chao's
     /// instances the chains end by patience (6 000 kicks score as 20 000 do); 1 000 waypoints and
     /// 10 vehicles use them all, about 1 ms each.
