@@ -226,8 +226,8 @@ public:
     bool complete(const Fleet& f) const { return f.score >= reachable_score_; }
     bool expired() const { return contexts_.front().expired(); }
 
-    /// One chain: the walks built in `order` with insertion by score / detour^greed, then
-    /// `kicks` kicks (fewer when stagnant).
+    /// One chain: the walks built in `order` (spread: each through a seed node of its own first)
+    /// with insertion by score / detour^greed, then `kicks` kicks (fewer when stagnant).
     Fleet chain(const std::vector<std::size_t>& order, double greed, bool spread, int kicks, int patience,
                 std::uint64_t seed, const std::function<void(const Fleet&)>& on_better) {
         const std::size_t vehicles = contexts_.size();
