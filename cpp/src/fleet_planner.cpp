@@ -439,7 +439,7 @@ FleetPlan plan_fleet(const OperatingGraph& graph, const FleetRequest& request, c
         constexpr double kGreed[] = {1.0, 0.5, 2.0, 0.0, 0.25};
         Fleet best;
         for (int c = 0; c < chains; ++c) {
-            if (search.expired()) break;
+            if (c > 0 && search.expired()) break;  // the first chain always runs: it returns valid walks at once
             std::vector<std::size_t> order(contexts.size());
             std::iota(order.begin(), order.end(), std::size_t{0});
             if (c > 0)

@@ -241,6 +241,11 @@ TEST(FleetPlanner, TimeLimitBoundsTheCall) {
     EXPECT_EQ(plan.routes[0].solver_status, Status::TimeLimit);
     expect_valid(g, request, plan);
     EXPECT_GT(plan.score, 0.0);
+    // A limit that runs out before the search begins still gives every vehicle a valid route.
+    o.time_limit = 1e-9;
+    const FleetPlan rushed = plan_fleet(g, request, o);
+    for (const Route& route : rushed.routes) EXPECT_EQ(route.status, RouteStatus::Feasible);
+    expect_valid(g, request, rushed);
 }
 
 TEST(FleetPlanner, BadInputIsNamed) {
