@@ -269,7 +269,8 @@ public:
                 if (rebuild) {
                     removed[n_kicked] = contexts_[k].stops(trial.walks[k]);
                     w = contexts_[k].fastest_walk();
-                } else if (!contexts_[k].kick(trial.walks[k], rng, w, removed[n_kicked], focus[n_kicked])) {
+                } else if (!contexts_[k].kick(trial.walks[k], rng, w, removed[n_kicked], focus[n_kicked],
+                                              /*jumps=*/false)) {  // the rebuilds move routes between regions
                     break;
                 }
                 trial.walks[k] = std::move(w);

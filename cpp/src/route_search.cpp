@@ -37,6 +37,11 @@ constexpr int kPatience = 120;
 constexpr double kRegionKicks = 0.03;
 constexpr std::size_t kRegionKickStops = 8;
 constexpr std::size_t kRegionKickScale = 200;
+/// The share of the other kicks that also jump: a node off the route, drawn at random, goes in
+/// at its cheapest gap, and the refill grows the route around it. Insertion offers a node only
+/// next to the stops it is near on large graphs, so without a jump a route never reaches a
+/// cluster it has no stop near (pr226: the score of a route depended on the seed by 10 %).
+constexpr double kJumps = 0.1;
 
 }  // namespace
 
@@ -888,7 +893,7 @@ void RouteContext::improve(Walk& walk, int rounds, double detour_exponent, const
 }
 
 bool RouteContext::kick(const Walk& current, Rng& rng, Walk& kicked, std::vector<int>& removed,
-                        std::vector<int>& focus) const {
+                        std::vector<int>& focus, bool jumps) const {
     std::vector<int> stops = stops_of(current);
     const std::vector<int> before = stops;
     const std::size_t interior = stops.size() - 2;
@@ -912,6 +917,7 @@ bool RouteContext::kick(const Walk& current, Rng& rng, Walk& kicked, std::vector
             stops.erase(stops.begin() + 1 + static_cast<std::ptrdiff_t>(rng.index(stops.size() - 2)));
     }
     if (!expand(stops, kicked) || kicked.time > budget_ * (1 + kSlack)) return false;
+    if (jumps && (region || rng.uniform01() < kJumps)) jump(stops, before, rng, kicked);
     removed.clear();
     const int kept = next_mark(taken_marks_, taken_mark_);
     for (int v : stops) taken_marks_[static_cast<std::size_t>(v)] = kept;
@@ -921,14 +927,51 @@ bool RouteContext::kick(const Walk& current, Rng& rng, Walk& kicked, std::vector
     focus.clear();
     for (std::size_t p = 0; p < before.size(); ++p) stop_index_[static_cast<std::size_t>(before[p])] = static_cast<int>(p);
     for (std::size_t p = 0; p + 1 < stops.size(); ++p) {
-        const auto q = static_cast<std::size_t>(stop_index_[static_cast<std::size_t>(stops[p])]);
-        if (q + 1 >= before.size() || before[q + 1] != stops[p + 1]) {
+        const int q = stop_index_[static_cast<std::size_t>(stops[p])];  // -1: the jump's node
+        if (q < 0 || static_cast<std::size_t>(q) + 1 >= before.size() || before[static_cast<std::size_t>(q) + 1] != stops[p + 1]) {
             focus.push_back(stops[p]);
             focus.push_back(stops[p + 1]);
         }
     }
     for (int v : before) stop_index_[static_cast<std::size_t>(v)] = -1;
     return true;
+}
+
+void RouteContext::jump(std::vector<int>& stops, const std::vector<int>& before, Rng& rng, Walk& kicked) const {
+    const int on_route = next_mark(taken_marks_, taken_mark_);
+    for (int v : before) taken_marks_[static_cast<std::size_t>(v)] = on_route;
+    const double limit = budget_ * (1 + kSlack);
+    Walk trial;
+    for (int attempt = 0; attempt < 4; ++attempt) {
+        const int v = reachable_[static_cast<std::size_t>(rng.index(reachable_.size()))];
+        if (taken_marks_[static_cast<std::size_t>(v)] == on_route || !(score_[static_cast<std::size_t>(v)] > 0.0)) continue;
+        std::size_t at = 0;
+        double cheapest = kInf;
+        auto gap = [&](std::size_t p) {  // between stops p and p + 1
+            if (p + 1 >= stops.size()) return;
+            const double d = leg(stops[p], v) + leg(v, stops[p + 1]) - leg(stops[p], stops[p + 1]);
+            if (d < cheapest) cheapest = d, at = p + 1;
+        };
+        if (legs_->dense()) {
+            for (std::size_t p = 0; p + 1 < stops.size(); ++p) gap(p);
+        } else {  // the gaps next to v's near nodes (any other leg would need a search of its own)
+            for (std::size_t p = 0; p < stops.size(); ++p) stop_index_[static_cast<std::size_t>(stops[p])] = static_cast<int>(p);
+            for (int c : near(v)) {
+                const int q = stop_index_[static_cast<std::size_t>(c)];
+                if (q < 0) continue;
+                gap(static_cast<std::size_t>(q));
+                if (q > 0) gap(static_cast<std::size_t>(q) - 1);
+            }
+            for (int u : stops) stop_index_[static_cast<std::size_t>(u)] = -1;
+        }
+        if (!(kicked.time + cheapest <= limit)) continue;
+        stops.insert(stops.begin() + static_cast<std::ptrdiff_t>(at), v);
+        if (expand(stops, trial) && trial.time <= limit) {
+            std::swap(kicked, trial);
+            return;
+        }
+        stops.erase(stops.begin() + static_cast<std::ptrdiff_t>(at));
+    }
 }
 
 double RouteContext::refill_greed(Rng& rng) {

@@ -71,9 +71,11 @@ public:
                              const std::function<void(const Walk&)>& on_better = nullptr, double greed = 1.0) const;
     /// A kick of the iterated local search: `kicked` is `current` with some of its stops removed
     /// (a run or scattered, 1 .. max(3, 15 %, at most 12) of them; now and then a run of 20-60 %),
-    /// `removed` those stops, `focus` the ends of the steps the kick made. false when the
+    /// `removed` those stops, `focus` the ends of the steps the kick made. With `jumps`, after a
+    /// long run's removal and after a tenth of the others, a jump: see jump(). false when the
     /// remaining stops do not make a walk within the budget (the kick is skipped).
-    bool kick(const Walk& current, Rng& rng, Walk& kicked, std::vector<int>& removed, std::vector<int>& focus) const;
+    bool kick(const Walk& current, Rng& rng, Walk& kicked, std::vector<int>& removed, std::vector<int>& focus,
+              bool jumps = true) const;
     /// The greed of a refill after a kick, drawn from rng (improve()'s detour_exponent).
     static double refill_greed(Rng& rng);
 
@@ -128,6 +130,9 @@ public:
     double cost(const Walk& walk) const;
 
 private:
+    /// Puts a node drawn from the reachable ones, not in `before` (the route before the kick),
+    /// at its cheapest gap of `stops` when it fits (`kicked`: the walk of the stops, updated).
+    void jump(std::vector<int>& stops, const std::vector<int>& before, Rng& rng, Walk& kicked) const;
     using Adjacency = std::vector<std::vector<Arc>>;
     struct Row {
         std::vector<double> time;

@@ -80,9 +80,12 @@ struct RoutePlannerOptions {
     /// "foa+ls": FOA generations (each decoded route improved by local search; it replaces
     /// settings.foa.iterations, which is the plain FOA's), local search passes per decoded route,
     /// and the iterated local search that follows: kicks (one to 15 % of the stops removed, or
-    /// in 3 % of the kicks, fewer above 200 stops, a run of 20-60 % of them, then a full local
-    /// search) shared by the chain from the FOA's best and `restarts` further chains; a chain
-    /// stops early after max(120, stops) kicks without a better route.
+    /// in 3 % of the kicks, fewer above 200 stops, a run of 20-60 % of them; after such a run
+    /// and after a tenth of the other kicks a node off the route, drawn at random, put in where
+    /// it costs least; then a full local search) shared by the chain from the FOA's best and
+    /// `restarts` further chains; a chain stops early after max(120, stops) kicks without a
+    /// better route. Then recombination: the stops the best route shares with each of the four
+    /// best chains' routes are searched again by a chain of its own.
     int memetic_iterations = 6;
     int local_search_rounds = 2;
     int kicks = 5000;
