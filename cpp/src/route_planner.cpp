@@ -341,7 +341,7 @@ Route RoutePlanner::plan(const OperatingGraph& graph, const RouteRequest& reques
         // Recombination: what the best route shares with each of the best chains' routes (its
         // stops that the other route visits too, in its order) is searched again with a chain's
         // kicks. On OPLib up to 400 nodes (gen1, gen2; seeds 0-2), for 15 % more time, the
-        // share at or above EA4OP's score rose from 69 to 72-73 of 90 on average; twice the
+        // share at or above EA4OP's score rose from 69 to 72.3 of 90 on average; twice the
         // random chains gave as much for 80 % more time.
         if (!context.collects_all(best) && !context.expired()) {
             std::vector<const detail::Walk*> elite;
