@@ -1,6 +1,6 @@
 """Mission benchmarks: the paper's 25 missions, re-routing policies under forecast error, batch speed-up.
 
-Usage: python benchmarks/missions.py [--forecast-missions 1000] [--forecast-errors 0.2,0.3] [--workers 2]
+Usage: python benchmarks/missions.py [--forecast-missions 1000] [--forecast-errors 0.2,0.3] [--sigmas 2.5,3,3.5] [--workers 2]
                                      [--out benchmarks/results/missions.md]
 
 The forecast study flies every policy (paper, reserve, robust over a sweep of robust_sigmas) over
@@ -26,17 +26,18 @@ def paper_missions(n: int, **options):
     rows = []
     for k in range(n):
         t0 = time.perf_counter()
-        r = ap.run_mission(ap.Scenario.paper(k), seed=k, **options)
+        r = ap.run_mission(ap.Scenario.paper(k), seed=k, **{"policy": "paper", **options})
         rows.append((k, r, time.perf_counter() - t0))
     return rows
 
 
-#: The policies of the forecast study: (label, run_mission options). The robust policy's main
-#: setting, robust_sigmas, is swept; the row marked default is the library's default setting.
-POLICIES = [("paper", {"policy": "paper"}),
+def policies(sigmas):
+    """The policies of the forecast study: (label, run_mission options). The robust policy's main
+    setting, robust_sigmas, is swept over `sigmas`; the row marked default is the library's default."""
+    return [("paper", {"policy": "paper"}),
             ("reserve (300 s, 3 % margin, learnt bias)", {"policy": "reserve"})] + [
-    (f"robust, {z:g} sigmas" + (" (default)" if z == ap.MissionOptions().robust_sigmas else ""),
-     {"policy": "robust", "robust_sigmas": z}) for z in (2.0, 3.0, 4.0, 5.0)]
+        (f"robust, {z:g} sigmas" + (" (default)" if z == ap.MissionOptions().robust_sigmas else ""),
+         {"policy": "robust", "robust_sigmas": z}) for z in sigmas]
 
 
 def _forecast_mission(job):
@@ -47,11 +48,11 @@ def _forecast_mission(job):
     return r.status, r.route_time / r.battery_time
 
 
-def forecast_study(n: int, error: float, workers: int):
+def forecast_study(n: int, error: float, workers: int, sigmas):
     """Every policy over the same n missions (Scenario.paper(k), planner seed k, k < n)."""
     out = {}
     with ProcessPoolExecutor(workers) as pool:
-        for label, options in POLICIES:
+        for label, options in policies(sigmas):
             status = {"completed": 0, "battery_exhausted": 0, "infeasible_start": 0}
             used = []
             for st, use in pool.map(_forecast_mission, [(k, error, options) for k in range(n)], chunksize=8):
@@ -114,14 +115,15 @@ def main() -> None:
     parser.add_argument("--forecast-missions", type=int, default=1000)
     parser.add_argument("--forecast-errors", default="0.2,0.3", help="comma-separated forecast errors")
     parser.add_argument("--workers", type=int, default=2, help="processes for the forecast study")
+    parser.add_argument("--sigmas", default="2.5,3,3.5", help="the robust policy's robust_sigmas swept")
     parser.add_argument("--out", type=Path, default=Path(__file__).parent / "results" / "missions.md")
     args = parser.parse_args()
     rows = paper_missions(25)
     lines = [
         "# Missions", "",
-        f"Produced by `python benchmarks/missions.py --forecast-missions {args.forecast_missions} --forecast-errors {args.forecast_errors}` (auvplan {ap.__version__}, Python {platform.python_version()}, "
-        f"{platform.machine()}). `Scenario.paper(k)`, planner seed k, default settings (paper policy, routes by "
-        "`score_fill`: the most nodes, then the battery filled).", "",
+        f"Produced by `python benchmarks/missions.py --forecast-missions {args.forecast_missions} --forecast-errors {args.forecast_errors} --sigmas {args.sigmas}` (auvplan {ap.__version__}, Python {platform.python_version()}, "
+        f"{platform.machine()}). `Scenario.paper(k)`, planner seed k, default settings (routes by "
+        "`score_fill`: the most nodes, then the battery filled); the paper's missions with the paper policy.", "",
         "## The paper's 25 missions", "",
         "| seed | status | nodes visited | re-routes | T_R (s) | remaining (s) | battery use | route compute (s) | "
         "path compute (s) | wall (s) |",
@@ -139,18 +141,19 @@ def main() -> None:
     studies = {}
     for error in (float(e) for e in args.forecast_errors.split(",")):
         t0 = time.perf_counter()
-        study = studies[(error, n)] = forecast_study(n, error, args.workers)
+        study = studies[(error, n)] = forecast_study(n, error, args.workers,
+                                                     [float(z) for z in args.sigmas.split(",")])
         lines += [f"## Forecast error {error} over {n} missions (seeds 0-{n - 1})", "",
                   f"Truth: the scenario's vortices; forecast: centres moved by {error:g} of their radius, radii and "
                   f"circulations changed by {100 * error:g} % (normal, seeded). Every policy flies the same {n} missions; "
                   "battery use over the completed missions; not started: no route fits the battery with the policy's "
-                  f"margins. {time.perf_counter() - t0:.0f} s on {args.workers} workers.", "",
+                  f"margins; the robust policy reads 32 forecast members (`Scenario.forecast_ensemble`: the forecast perturbed again by the same error model). {time.perf_counter() - t0:.0f} s on {args.workers} workers.", "",
                   "| policy | completed | battery exhausted | not started | mean battery use |", "|---|---|---|---|---|"]
         for label, (st, u) in study.items():
             lines.append(f"| {label} | {st['completed']}/{n} | {st['battery_exhausted']}/{n} | "
-                         f"{st['infeasible_start']}/{n} | {100 * u:.1f} % |")
+                         f"{st['infeasible_start']}/{n} | {100 * u:.2f} % |")
         lines.append("")
-    figure = args.out.parent / "missions_tradeoff.png"
+    figure = args.out.with_name(args.out.stem + "_tradeoff.png")
     args.out.parent.mkdir(parents=True, exist_ok=True)
     tradeoff_figure(studies, figure)
     lines += [f"![battery use against exhaustion rate]({figure.name})", "",

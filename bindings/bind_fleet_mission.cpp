@@ -57,12 +57,15 @@ void bind_fleet_mission(py::module_& m) {
                                 "its own MissionSupervisor; at a node a vehicle learns what the others offered or "
                                 "collected and re-plans. One thread at a time.")
         .def(py::init([](const OperatingGraph& graph, const CurrentField& field, std::vector<FleetVehicle> vehicles,
-                         FleetMissionOptions options) {
+                         FleetMissionOptions options, const std::vector<const CurrentField*>& forecast_members) {
                  py::gil_scoped_release release;
-                 return std::make_unique<FleetSupervisor>(graph, field, std::move(vehicles), std::move(options));
+                 return std::make_unique<FleetSupervisor>(graph, field, std::move(vehicles), std::move(options),
+                                                          forecast_members);
              }),
              py::arg("graph"), py::arg("field"), py::arg("vehicles"), py::arg("options") = FleetMissionOptions{},
-             py::keep_alive<1, 2>(), py::keep_alive<1, 3>())
+             py::arg("forecast_members") = std::vector<const CurrentField*>{}, py::keep_alive<1, 2>(),
+             py::keep_alive<1, 3>(),
+             "forecast_members: read by the vehicles under the robust policy (a list of CurrentField; read here only)")
         .def_property_readonly("size", &FleetSupervisor::size, "The number of vehicles")
         .def("done", [](const FleetSupervisor& s, py::object vehicle) {
             const InUse use(&s, "FleetSupervisor.done");

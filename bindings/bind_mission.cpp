@@ -40,17 +40,20 @@ void bind_mission(py::module_& m) {
                        "(never below 1; default true)")
         .def_readwrite("bias_prior_sd", &MissionOptions::bias_prior_sd,
                        "robust policy: prior standard deviation of the forecast's bias, the mission's mean "
-                       "log(flown / expected) leg time (default 0.05)")
+                       "log(flown / planned) leg time (default 0.02)")
         .def_readwrite("leg_error_sd", &MissionOptions::leg_error_sd,
-                       "robust policy: prior standard deviation of a 600 s leg's log(flown / expected) time about "
-                       "the bias (default 0.05; a leg's variance goes as 1 / its time)")
+                       "robust policy without forecast members: prior standard deviation of a leg's log(flown / "
+                       "planned) time about the bias, independent from leg to leg (default 0.06)")
+        .def_readwrite("unresolved_sd", &MissionOptions::unresolved_sd,
+                       "robust policy with forecast members: standard deviation of a leg's log time error the "
+                       "members do not resolve, independent from leg to leg (default 0.01)")
         .def_readwrite("robust_sigmas", &MissionOptions::robust_sigmas,
-                       "robust policy: the way home (the next leg, then the fastest path to the target) must fit the "
-                       "remaining time at this many standard deviations of its predicted log time above the mean "
-                       "(default 4)")
+                       "robust policy: the way home (the next leg, then the most robust path to the target) must fit "
+                       "the remaining time at this many standard deviations of its predicted log time above the mean "
+                       "(default 3)")
         .def_readwrite("robust_slack", &MissionOptions::robust_slack,
-                       "robust policy: re-plan to buy nodes when the rest of the route at the learnt mean error leaves "
-                       "this many seconds unused (default 60)")
+                       "robust policy: re-plan when the rest of the route at the learnt mean error leaves this many "
+                       "seconds more or less than it was planned to leave (default 30)")
         .def_readwrite("charge_compute_time", &MissionOptions::charge_compute_time,
                        "Charge the planners' compute time against the battery (default false)")
         .def_readwrite("reroute_tolerance", &MissionOptions::reroute_tolerance,
@@ -110,14 +113,23 @@ void bind_mission(py::module_& m) {
                                   "Plans a route, plans and flies its legs, re-routes when a leg runs late. One "
                                   "thread at a time: a call while another thread is inside one raises AuvplanError.")
         .def(py::init([](const OperatingGraph& graph, const CurrentField& field, Vehicle vehicle,
-                         py::object battery_time, py::object start, py::object target, MissionOptions options) {
+                         py::object battery_time, py::object start, py::object target, MissionOptions options,
+                         const std::vector<const CurrentField*>& forecast_members) {
                  const double battery = to_double(battery_time, "battery_time");
                  const int s = to_int(start, "start"), t = to_int(target, "target");
                  py::gil_scoped_release release;
-                 return std::make_unique<MissionSupervisor>(graph, field, vehicle, battery, s, t, options);
+                 return std::make_unique<MissionSupervisor>(graph, field, vehicle, battery, s, t, options,
+                                                            forecast_members);
              }),
              py::arg("graph"), py::arg("field"), py::arg("vehicle"), py::arg("battery_time"), py::arg("start"),
-             py::arg("target"), py::arg("options") = MissionOptions{}, py::keep_alive<1, 2>(), py::keep_alive<1, 3>())
+             py::arg("target"), py::arg("options") = MissionOptions{},
+             py::arg("forecast_members") = std::vector<const CurrentField*>{}, py::keep_alive<1, 2>(),
+             py::keep_alive<1, 3>(),
+             "forecast_members: the robust policy's ensemble (a list of CurrentField; read here only)")
+        .def_property_readonly("n_forecast_members", [](const MissionSupervisor& s) {
+            const InUse use(&s, "MissionSupervisor.n_forecast_members");
+            return s.n_forecast_members();
+        }, "How many forecast members the robust policy reads (0: none given, or another policy)")
         .def("done", [](const MissionSupervisor& s) {
             const InUse use(&s, "MissionSupervisor.done");
             return s.done();

@@ -22,7 +22,8 @@ void FleetMissionOptions::validate(int vehicles) const {
 }
 
 FleetSupervisor::FleetSupervisor(const OperatingGraph& graph, const CurrentField& planning_field,
-                                 std::vector<FleetVehicle> vehicles, FleetMissionOptions options)
+                                 std::vector<FleetVehicle> vehicles, FleetMissionOptions options,
+                                 const std::vector<const CurrentField*>& forecast_members)
     : graph_(graph), field_(planning_field), vehicles_(std::move(vehicles)), options_(std::move(options)) {
     if (vehicles_.empty()) detail::fail_argument("vehicles", "[]", "a fleet needs at least one vehicle");
     options_.validate(static_cast<int>(vehicles_.size()));
@@ -37,7 +38,7 @@ FleetSupervisor::FleetSupervisor(const OperatingGraph& graph, const CurrentField
         const FleetVehicle& v = vehicles_[k];
         try {
             missions_.push_back(std::make_unique<MissionSupervisor>(graph_, field_, v.vehicle, v.battery_time, v.start,
-                                                                    v.target, v.options));
+                                                                    v.target, v.options, forecast_members));
         } catch (const std::invalid_argument& e) {
             throw std::invalid_argument("vehicles[" + std::to_string(k) + "]." + e.what());
         }

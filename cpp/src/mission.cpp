@@ -50,6 +50,8 @@ void MissionOptions::validate() const {
     detail::require_finite("bias_prior_sd", bias_prior_sd);
     detail::require_positive("leg_error_sd", leg_error_sd);
     detail::require_finite("leg_error_sd", leg_error_sd);
+    detail::require_non_negative("unresolved_sd", unresolved_sd);
+    detail::require_finite("unresolved_sd", unresolved_sd);
     detail::require_non_negative("robust_sigmas", robust_sigmas);
     detail::require_finite("robust_sigmas", robust_sigmas);
     detail::require_non_negative("robust_slack", robust_slack);
@@ -57,7 +59,7 @@ void MissionOptions::validate() const {
 
 MissionSupervisor::MissionSupervisor(const OperatingGraph& graph, const CurrentField& planning_field,
                                      const Vehicle& vehicle, double battery_time, int start, int target,
-                                     MissionOptions options)
+                                     MissionOptions options, const std::vector<const CurrentField*>& forecast_members)
     : graph_(graph),
       field_(planning_field),
       vehicle_(vehicle),
@@ -76,6 +78,8 @@ MissionSupervisor::MissionSupervisor(const OperatingGraph& graph, const CurrentF
     require_data_times(field_, battery_time, "planning_field");
     edge_times_ = expected_edge_times(graph_, vehicle_, options_.edge_cost_model, &field_);
     report_.dropped_edges = dropped_edges(graph_, edge_times_, vehicle_, &field_);
+    member_mean_ = Eigen::MatrixX2d::Zero(edge_times_.rows(), 2);
+    if (options_.policy == ReroutePolicy::Robust && !forecast_members.empty()) read_members(forecast_members);
     if (!report_.dropped_edges.empty()) {
         const DroppedEdge& d = report_.dropped_edges.front();
         report_.warnings.push_back(std::to_string(report_.dropped_edges.size()) + " of " +
@@ -151,18 +155,45 @@ Route MissionSupervisor::plan_from(int node, double time_left, bool may_spend_ma
 Route MissionSupervisor::plan_robust(int node, double time_left, bool may_spend_margins,
                                      const std::function<Route(double, double, const std::vector<int>&)>& attempt) {
     // Routes are planned to fill the time left at the learnt mean error; what keeps the vehicle
-    // safe is the way home: the first leg, then the fastest path home from its head, must fit at
-    // the pessimistic quantile. A route whose first leg fails it is planned again with that
+    // safe is the way home: the first leg, then the most robust path home from its head, must fit
+    // at the pessimistic quantile. A route whose first leg fails it is planned again with that
     // first leg ruled out; when no first leg passes, the fastest way home from here is taken.
-    const double mean = robust_factor(0.0, 0.0);
+    // A route that fills the time at the mean would fail that test near its end and be cut short
+    // there, where little is left to choose from: the route's budget is lowered by what its own
+    // tests, flown at the mean, would lack (route_deficit), so the margin the end needs is planned
+    // for while the route can still be chosen around it.
+    constexpr int kShrinks = 3;
+    const double mean = robust_mean_factor();
     robust_factor_ = mean;
     std::vector<int> ruled_out;  // first legs that leave no way home
-    Route route;
-    for (std::size_t round = 0; round <= graph_.neighbors(node).size(); ++round) {
-        route = attempt(time_left, mean, ruled_out);
+    Route route, passed;
+    bool has_passed = false;
+    double budget = time_left, best_merit = 0.0;
+    int shrinks = 0;
+    for (std::size_t round = 0; round <= graph_.neighbors(node).size() + kShrinks; ++round) {
+        route = attempt(budget, mean, ruled_out);
         if (route.status != RouteStatus::Feasible) break;
-        if (route.nodes.size() < 2 || way_home_fits(node, route.nodes[1], time_left)) return route;
-        ruled_out.push_back(graph_.edge_index(node, route.nodes[1]));
+        if (route.nodes.size() >= 2 && !way_home_fits(node, route.nodes[1], time_left)) {
+            ruled_out.push_back(graph_.edge_index(node, route.nodes[1]));
+            continue;
+        }
+        // A lower budget can drop a whole loop where the deficit was a minute: of the routes
+        // found, the one that fills the most at the mean, each second its tests would lack
+        // counted twice (the route itself is safe: every leg is tested again before it is flown).
+        const double deficit = route_deficit(route.nodes, time_left, mean);
+        const double merit = rest_time(route.nodes, 0) * mean - 2.0 * std::max(0.0, deficit);
+        if (!has_passed || merit > best_merit) {
+            passed = route;
+            best_merit = merit;
+        }
+        has_passed = true;
+        if (deficit <= 0.0 || shrinks == kShrinks) break;
+        budget -= deficit;
+        ++shrinks;
+    }
+    if (has_passed) {
+        planned_slack_ = time_left - rest_time(passed.nodes, 0) * mean;
+        return passed;
     }
     // The fastest way home from here, at the learnt mean error (else at the forecast's times).
     // At the start it must fit at the quantile: nothing is lost by not setting out.
@@ -188,54 +219,224 @@ Route MissionSupervisor::plan_robust(int node, double time_left, bool may_spend_
     return route;
 }
 
+void MissionSupervisor::read_members(const std::vector<const CurrentField*>& members) {
+    // What each member says of each edge's time, as log(member's time / the planning field's).
+    // t_ij becomes the planning field's time times exp(the members' mean): where the members agree
+    // that the forecast is off, their consensus; their spread about it is the leg's uncertainty.
+    // A member that cannot fly a direction the forecast can leaves that direction no way home.
+    if (members.size() < 2)
+        detail::fail_argument("forecast_members", static_cast<double>(members.size()),
+                              "members; the robust policy needs at least 2 (their spread is the forecast's "
+                              "uncertainty), or none");
+    for (std::size_t k = 0; k < members.size(); ++k) {
+        if (members[k] == nullptr)
+            detail::fail_argument("forecast_members", static_cast<double>(k), "is null (the index of the member)");
+        require_data_times(*members[k], report_.battery_time, "forecast_members");
+        const Eigen::MatrixX2d t = expected_edge_times(graph_, vehicle_, options_.edge_cost_model, members[k]);
+        member_log_ratios_.push_back((t.array() / edge_times_.array()).log().matrix());
+    }
+    for (Eigen::Index e = 0; e < edge_times_.rows(); ++e)
+        for (int d = 0; d < 2; ++d) {
+            if (!std::isfinite(edge_times_(e, d))) continue;
+            double sum = 0.0;
+            int finite = 0;
+            for (const Eigen::MatrixX2d& r : member_log_ratios_)
+                if (std::isfinite(r(e, d))) {
+                    sum += r(e, d);
+                    ++finite;
+                }
+            member_mean_(e, d) = finite > 0 ? sum / finite : 0.0;
+            for (Eigen::MatrixX2d& r : member_log_ratios_) r(e, d) -= member_mean_(e, d);
+        }
+    edge_times_ = (edge_times_.array() * member_mean_.array().exp()).matrix();
+}
+
+double MissionSupervisor::leg_path_time(int from, int to) const {
+    // The vehicle flies local paths, not straight legs, and in a current the two differ by a few
+    // per cent either way: the way home is judged on the paths that would be flown. Planned in
+    // the planning field when first looked at (leaving now), then cached: a leg's path is the same
+    // whatever the seed (the reference path seeds the search), in a steady field whatever the time.
+    const auto key = std::make_pair(from, to);
+    const auto found = leg_path_times_.find(key);
+    if (found != leg_path_times_.end()) return found->second;
+    LocalPathOptions o = options_.path;
+    o.problem.cost.start_time = clock_;
+    const LocalPath path = LocalPathPlanner(o).plan(graph_.position(from), graph_.position(to), field_, vehicle_);
+    leg_path_compute_ += path.wall_time;
+    const int e = graph_.edge_index(from, to);
+    const double straight = edge_times_(e, graph_.edges()(e, 0) == from ? 0 : 1) /
+                            std::exp(member_mean_(e, graph_.edges()(e, 0) == from ? 0 : 1));
+    const double t = path.status == LocalPathStatus::Feasible && std::isfinite(path.travel_time) && path.travel_time > 0.0
+                         ? path.travel_time
+                         : straight;
+    leg_path_times_.emplace(key, t);
+    return t;
+}
+
+double MissionSupervisor::leg_error_variance(int from, int to) const {
+    if (member_log_ratios_.empty()) return options_.leg_error_sd * options_.leg_error_sd;
+    const int e = graph_.edge_index(from, to);
+    const int d = graph_.edges()(e, 0) == from ? 0 : 1;
+    double sum2 = 0.0;
+    for (const Eigen::MatrixX2d& r : member_log_ratios_) sum2 += r(e, d) * r(e, d);
+    const double members = sum2 / static_cast<double>(member_log_ratios_.size() - 1);
+    return members + options_.unresolved_sd * options_.unresolved_sd;  // inf when a member cannot fly it
+}
+
+double MissionSupervisor::path_quantile(const std::vector<int>& nodes, double sigmas) const {
+    // log(flown / planned) = bias + the members' error + the unresolved error. The members' error
+    // of a path is each member's time of the whole path against their mean (so a member slow on one
+    // leg and fast on the next is not counted twice, and one slow on every leg is); the
+    // unresolved part (or, without members, the whole error) is independent from leg to leg. All
+    // of it is then conditioned on the flown legs' errors (conditioning()), the variance never
+    // below kFloor of what it was before.
+    constexpr double kFloor = 0.25;
+    const std::size_t legs = nodes.size() < 2 ? 0 : nodes.size() - 1;
+    if (legs == 0) return 0.0;
+    std::vector<double> times(legs);
+    std::vector<std::pair<int, int>> dirs(legs);
+    double mean_time = 0.0, independent = 0.0;
+    const double unresolved2 = member_log_ratios_.empty() ? options_.leg_error_sd * options_.leg_error_sd
+                                                          : options_.unresolved_sd * options_.unresolved_sd;
+    for (std::size_t k = 0; k < legs; ++k) {
+        const int e = graph_.edge_index(nodes[k], nodes[k + 1]);
+        const int d = graph_.edges()(e, 0) == nodes[k] ? 0 : 1;
+        dirs[k] = {e, d};
+        times[k] = leg_path_time(nodes[k], nodes[k + 1]) * std::exp(member_mean_(e, d));
+        mean_time += times[k];
+        independent += times[k] * times[k] * unresolved2;
+    }
+    if (!std::isfinite(mean_time)) return std::numeric_limits<double>::infinity();
+    const auto n = static_cast<Eigen::Index>(member_log_ratios_.size());
+    Eigen::VectorXd logs(n);
+    for (Eigen::Index m = 0; m < n; ++m) {
+        const Eigen::MatrixX2d& r = member_log_ratios_[static_cast<std::size_t>(m)];
+        double x = 0.0;
+        for (std::size_t k = 0; k < legs; ++k) x += times[k] * std::exp(r(dirs[k].first, dirs[k].second));
+        if (!std::isfinite(x)) return std::numeric_limits<double>::infinity();
+        logs(m) = std::log(x / mean_time);
+    }
+    const double member_mean = n > 0 ? logs.mean() : 0.0;
+    logs.array() -= member_mean;
+    const double member_variance = n > 1 ? logs.squaredNorm() / static_cast<double>(n - 1) : 0.0;
+    const Conditioning& c = conditioning();
+    const double b2 = options_.bias_prior_sd * options_.bias_prior_sd;
+    double mean = member_mean, variance = c.spread * (member_variance + independent / (mean_time * mean_time)) + b2;
+    if (c.legs > 0) {
+        Eigen::VectorXd covariance = Eigen::VectorXd::Constant(static_cast<Eigen::Index>(c.legs), b2);
+        if (n > 1) covariance += c.spread * (c.members.transpose() * logs) / static_cast<double>(n - 1);
+        mean += covariance.dot(c.weights);
+        variance = std::max(variance - covariance.dot(c.covariance.solve(covariance)), kFloor * variance);
+    }
+    return mean_time * std::exp(mean + sigmas * std::sqrt(variance));
+}
+
 bool MissionSupervisor::way_home_fits(int from, int next, double time_left) const {
-    // The leg from -> next, then the fastest path home from next on edges not flown (nor this
-    // leg's), at the quantile for a path of that time.
+    return way_home_time(from, next, {}) <= time_left * (1 + 1e-9);
+}
+
+double MissionSupervisor::route_deficit(const std::vector<int>& route, double time_left, double mean) const {
+    // At each node of the route after the first, flown at the learnt mean: how much the next
+    // leg's way home at the quantile exceeds the time that would be left there.
+    double flown = 0.0, worst = 0.0;
+    std::vector<int> passed;
+    for (std::size_t k = 1; k + 1 < route.size(); ++k) {
+        flown += raw_leg_time(route[k - 1], route[k]) * mean;
+        passed.push_back(graph_.edge_index(route[k - 1], route[k]));
+        worst = std::max(worst, way_home_time(route[k], route[k + 1], passed) - (time_left - flown));
+    }
+    return worst;
+}
+
+double MissionSupervisor::way_home_time(int from, int next, const std::vector<int>& also_flown) const {
+    // The leg from -> next, then the most robust path home from next on edges not flown (nor this
+    // leg's): the shortest at each edge's own pessimistic time, judged as a whole at the quantile.
     std::vector<char> blocked(static_cast<std::size_t>(graph_.n_edges()), 0);
     for (int e : removed_) blocked[static_cast<std::size_t>(e)] = 1;
+    for (int e : also_flown) blocked[static_cast<std::size_t>(e)] = 1;
     const int leg_edge = graph_.edge_index(from, next);
     if (leg_edge >= 0) blocked[static_cast<std::size_t>(leg_edge)] = 1;
-    const double home = graph_.shortest_times(next, [&](int a, int b) {
-        return blocked[static_cast<std::size_t>(graph_.edge_index(a, b))] ? std::numeric_limits<double>::infinity()
-                                                                          : raw_leg_time(a, b);
-    })[static_cast<std::size_t>(target_)];
-    if (!std::isfinite(home)) return false;
-    const double total = raw_leg_time(from, next) + home;
-    return total * robust_factor(total, options_.robust_sigmas) <= time_left * (1 + 1e-9);
+    const ErrorModel m = error_model();
+    const double z = options_.robust_sigmas;
+    std::vector<int> path = {from};
+    if (next != target_) {
+        const std::vector<int> home = graph_.shortest_path(next, target_, [&](int a, int b) {
+            if (blocked[static_cast<std::size_t>(graph_.edge_index(a, b))]) return std::numeric_limits<double>::infinity();
+            return raw_leg_time(a, b) * std::exp(z * std::sqrt(m.spread * leg_error_variance(a, b)));
+        });
+        if (home.empty()) return std::numeric_limits<double>::infinity();
+        path.insert(path.end(), home.begin(), home.end());
+    } else {
+        path.push_back(next);
+    }
+    return path_quantile(path, z);
+}
+
+const MissionSupervisor::Conditioning& MissionSupervisor::conditioning() const {
+    // Each flown leg says log(flown / planned) - the members' mean = bias + the members' error +
+    // the unresolved error. Taken together as one Gaussian (the bias shared by every leg, the
+    // members' error with the members' covariance, the unresolved part independent), the flown
+    // legs' errors predict the rest: a leg near those that came in slow is likely slow too, as
+    // far as the members say the two go together. The members' covariance is shrunk towards its
+    // diagonal (kRidge): 32 members' chance correlations between legs would otherwise make the
+    // prediction over-confident (measured on 140 missions: the truth's error in units of the
+    // conditioned sd has sd 1.0, and the sd falls by a quarter). The flown leg's unresolved part
+    // counts twice: its own, and its local path against the straight leg the members timed.
+    //
+    // The spread factor on the error variance is the legs' mean squared error in units of each
+    // leg's variance, with ten legs' worth of prior at 1; a leg's share is capped at kClip^2, so
+    // that one leg through a feature the forecast misplaced (they happen, at 6 sd and more) does
+    // not make the rest of the mission four times as cautious.
+    constexpr double kPriorLegs = 10.0, kClip = 3.0, kRidge = 0.5;
+    Conditioning& c = conditioning_;
+    if (c.legs == flown_errors_.size()) return c;
+    c.legs = flown_errors_.size();
+    const Eigen::Index k = static_cast<Eigen::Index>(c.legs);
+    const double b2 = options_.bias_prior_sd * options_.bias_prior_sd;
+    double precision_sum = 0.0, weighted = 0.0;
+    for (const FlownError& f : flown_errors_) {
+        precision_sum += 1.0 / f.variance;
+        weighted += f.error / f.variance;
+    }
+    c.spread = 1.0;
+    if (c.legs >= 2) {
+        const double centre = weighted / precision_sum;
+        double squares = 0.0;
+        for (const FlownError& f : flown_errors_)
+            squares += std::min(kClip * kClip, (f.error - centre) * (f.error - centre) / f.variance);
+        c.spread = (kPriorLegs + squares) / (kPriorLegs + static_cast<double>(k) - 1.0);
+    }
+    c.bias_mean = 0.0;
+    c.bias_variance = b2;
+    if (k == 0) return c;
+    const auto n = static_cast<Eigen::Index>(member_log_ratios_.size());
+    Eigen::MatrixXd covariance = Eigen::MatrixXd::Constant(k, k, b2);
+    if (n > 0) {
+        c.members.resize(n, k);
+        for (Eigen::Index i = 0; i < k; ++i) c.members.col(i) = flown_errors_[static_cast<std::size_t>(i)].members;
+        Eigen::MatrixXd members = c.members.transpose() * c.members / static_cast<double>(n - 1);
+        members.diagonal() *= 1.0 + kRidge;
+        covariance += c.spread * members;
+    }
+    const double unresolved = n > 0 ? 4.0 * options_.unresolved_sd * options_.unresolved_sd
+                                    : options_.leg_error_sd * options_.leg_error_sd;
+    covariance.diagonal().array() += c.spread * unresolved + 1e-12;
+    c.covariance.compute(covariance);
+    Eigen::VectorXd errors(k);
+    for (Eigen::Index i = 0; i < k; ++i) errors(i) = flown_errors_[static_cast<std::size_t>(i)].error;
+    c.weights = c.covariance.solve(errors);
+    const Eigen::VectorXd ones = Eigen::VectorXd::Ones(k);
+    c.bias_mean = b2 * ones.dot(c.weights);
+    c.bias_variance = std::max(0.0, b2 - b2 * b2 * ones.dot(c.covariance.solve(ones)));
+    return c;
 }
 
 MissionSupervisor::ErrorModel MissionSupervisor::error_model() const {
-    // log(flown / t_ij) = bias + noise, the noise's variance kappa / t_ij: a forecast's error
-    // builds up along the path, so a short leg's ratio says little (a 53 s leg once flew in 18 s)
-    // and a path's noise is kappa / its total time. kappa from the legs slower than the mean
-    // (the running out is on that side; twice their semi-variance), with three legs' worth of the
-    // prior leg_error_sd at kReferenceLeg; the bias normal, prior mean 0, updated by the legs.
-    constexpr double kPriorLegs = 3.0, kReferenceLeg = 600.0;
-    const double kappa0 = options_.leg_error_sd * options_.leg_error_sd * kReferenceLeg;
-    double total = 0.0, weighted = 0.0;
-    for (const auto& [t, l] : flown_log_ratios_) {
-        total += t;
-        weighted += t * l;
-    }
-    double kappa = kappa0;
-    const auto k = static_cast<double>(flown_log_ratios_.size());
-    if (flown_log_ratios_.size() >= 2) {
-        const double centre = weighted / total;
-        double upper = 0.0;
-        for (const auto& [t, l] : flown_log_ratios_)
-            if (l > centre) upper += t * (l - centre) * (l - centre);
-        kappa = (kPriorLegs * kappa0 + 2.0 * upper) / (kPriorLegs + k - 1.0);
-    }
-    if (options_.bias_prior_sd == 0.0) return {0.0, 0.0, kappa};
-    const double precision = 1.0 / (options_.bias_prior_sd * options_.bias_prior_sd) + total / kappa;
-    return {weighted / kappa / precision, 1.0 / precision, kappa};
+    const Conditioning& c = conditioning();
+    return {c.bias_mean, c.bias_variance, c.spread};
 }
 
-double MissionSupervisor::robust_factor(double path_time, double sigmas) const {
-    const ErrorModel m = error_model();
-    const double noise = path_time > 0.0 ? m.kappa / path_time : 0.0;
-    return std::exp(m.mean + sigmas * std::sqrt(m.variance + noise));
-}
+double MissionSupervisor::robust_mean_factor() const { return std::exp(error_model().mean); }
 
 double MissionSupervisor::rest_time(const std::vector<int>& route, std::size_t from) const {
     double total = 0.0;
@@ -252,7 +453,8 @@ bool MissionSupervisor::done() const { return finished_; }
 
 double MissionSupervisor::remaining() const {
     return report_.battery_time - clock_ -
-           (options_.charge_compute_time ? report_.route_compute_time + report_.path_compute_time : 0.0);
+           (options_.charge_compute_time ? report_.route_compute_time + report_.path_compute_time + leg_path_compute_
+                                         : 0.0);
 }
 
 double MissionSupervisor::reserve_kept() const {
@@ -295,6 +497,9 @@ const LocalPath& MissionSupervisor::plan_next_leg() {
     o.settings.set_seed(o.settings.foa.seed + report_.legs.size());  // each leg its own stream, reproducibly
     next_path_ = LocalPathPlanner(o).plan(graph_.position(from), graph_.position(to), field_, vehicle_);
     report_.path_compute_time += next_path_.wall_time;
+    if (next_path_.status == LocalPathStatus::Feasible && std::isfinite(next_path_.travel_time) &&
+        next_path_.travel_time > 0.0)
+        leg_path_times_[{from, to}] = next_path_.travel_time;
     has_path_ = true;
     return next_path_;
 }
@@ -345,22 +550,36 @@ void MissionSupervisor::report_leg(double measured_time) {
         flown_measured_ += measured_time;
     }
     if (options_.policy == ReroutePolicy::Robust) {
-        const double raw = raw_leg_time(from, to);
-        if (raw > 0.0 && measured_time > 0.0 && std::isfinite(raw))
-            flown_log_ratios_.push_back({raw, std::log(measured_time / raw)});
+        // What the leg says of the error: its flown time against the path's time in the planning
+        // field (the local path's own gain or loss on the straight leg is no forecast error).
+        const int e = graph_.edge_index(from, to);
+        const double mean = member_mean_(e, graph_.edges()(e, 0) == from ? 0 : 1);
+        const double variance = leg_error_variance(from, to);
+        const double planned_time = std::isfinite(planned) && planned > 0.0 ? planned : raw_leg_time(from, to) / std::exp(mean);
+        if (planned_time > 0.0 && measured_time > 0.0 && std::isfinite(planned_time) && std::isfinite(variance)) {
+            FlownError f;
+            f.variance = variance;
+            f.error = std::log(measured_time / planned_time) - mean;
+            f.members.resize(static_cast<Eigen::Index>(member_log_ratios_.size()));
+            for (std::size_t m = 0; m < member_log_ratios_.size(); ++m)
+                f.members(static_cast<Eigen::Index>(m)) = member_log_ratios_[m](e, graph_.edges()(e, 0) == from ? 0 : 1);
+            flown_errors_.push_back(std::move(f));
+        }
         // Late: the rest no longer fits at the learnt mean; unsafe: the next leg leaves no way home
-        // at the quantile; early: the rest at the mean leaves robust_slack seconds unused.
-        const double needed = rest_time(route_, next_) * robust_factor(0.0, 0.0);
+        // at the quantile; moved: the rest at the mean leaves robust_slack seconds more or less
+        // than the route was planned to leave.
+        const double needed = rest_time(route_, next_) * robust_mean_factor();
         if (needed > remaining())
             replan("the rest of the route (" + detail::to_text(needed) + " s at the learnt mean error) no longer "
                    "fits the remaining " + detail::to_text(remaining()) + " s");
         else if (next_ + 1 < route_.size() && !way_home_fits(current_, route_[next_ + 1], remaining()))
             replan("after the leg to " + std::to_string(route_[next_ + 1]) + " the way home would not fit the "
                    "remaining " + detail::to_text(remaining()) + " s at the pessimistic quantile");
-        else if (remaining() - needed >= options_.robust_slack && options_.robust_slack > 0.0)
+        else if (std::abs(remaining() - needed - planned_slack_) >= options_.robust_slack && options_.robust_slack > 0.0)
             replan("the rest of the route (" + detail::to_text(needed) + " s at the learnt mean error) leaves " +
                    detail::to_text(remaining() - needed) + " s of the remaining " + detail::to_text(remaining()) +
-                   " s: time to buy more nodes");
+                   " s, planned to leave " + detail::to_text(planned_slack_) + " s: " +
+                   (remaining() - needed > planned_slack_ ? "time to buy more nodes" : "time to plan the end again"));
         return;
     }
     if (options_.policy == ReroutePolicy::Paper) {
@@ -441,7 +660,7 @@ RouteRequest MissionSupervisor::replan_request() const {
     request.collected.insert(request.collected.end(), claimed_.begin(), claimed_.end());
     const bool robust = options_.policy == ReroutePolicy::Robust;
     request.budget = std::max(0.0, remaining() - reserve_kept());
-    request.edge_times = edge_times_ * (robust ? robust_factor(0.0, 0.0) : forecast_factor());
+    request.edge_times = edge_times_ * (robust ? robust_mean_factor() : forecast_factor());
     return request;
 }
 
@@ -459,7 +678,7 @@ bool MissionSupervisor::follow(const std::vector<int>& route, const std::string&
     record.remaining_time = request.budget;
     report_.reroutes.push_back(std::move(record));
     if (report_.legs.empty()) report_.first_route = route;
-    if (options_.policy == ReroutePolicy::Robust) robust_factor_ = robust_factor(0.0, 0.0);
+    if (options_.policy == ReroutePolicy::Robust) robust_factor_ = robust_mean_factor();
     route_ = route;
     next_ = 0;
     early_ = 0.0;
@@ -485,6 +704,7 @@ MissionReport MissionSupervisor::report() const {
     MissionReport r = report_;
     r.route_time = clock_;
     r.remaining_time = remaining();
+    r.path_compute_time += leg_path_compute_;  // the local paths the way home was judged on
     r.compute_time = r.route_compute_time + r.path_compute_time;
     r.mission_cost = route_time_fit_cost(clock_, r.battery_time) + r.compute_time;
     std::set<int> distinct(r.visited.begin(), r.visited.end());

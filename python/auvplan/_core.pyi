@@ -559,7 +559,7 @@ class FleetReport:
 class FleetSupervisor:
     size: int
     def __init__(self, graph: OperatingGraph, field: CurrentField, vehicles: Sequence[FleetVehicle],
-                 options: FleetMissionOptions = ...) -> None: ...
+                 options: FleetMissionOptions = ..., forecast_members: Sequence[CurrentField] = ...) -> None: ...
     def done(self, vehicle: Optional[int] = None) -> bool: ...
     def next_vehicle(self) -> int: ...
     def plan_next_leg(self, vehicle: int) -> LocalPath: ...
@@ -581,6 +581,7 @@ class MissionOptions:
     learn_forecast_error: bool
     bias_prior_sd: float
     leg_error_sd: float
+    unresolved_sd: float
     robust_sigmas: float
     robust_slack: float
     charge_compute_time: bool
@@ -628,9 +629,10 @@ class MissionReport:
 class MissionSupervisor:
     current_node: int
     planned_route: list[int]
+    n_forecast_members: int
     def __init__(
         self, graph: OperatingGraph, field: CurrentField, vehicle: Vehicle, battery_time: float, start: int,
-        target: int, options: MissionOptions = ...,
+        target: int, options: MissionOptions = ..., forecast_members: Sequence[CurrentField] = ...,
     ) -> None: ...
     def done(self) -> bool: ...
     def plan_next_leg(self) -> LocalPath: ...

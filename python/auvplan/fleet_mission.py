@@ -7,7 +7,7 @@ from typing import Any, Dict, Optional, Sequence
 
 from . import _core, _options
 from .report import node_name, report_to_dict
-from .scenario import Scenario, mission_options
+from .scenario import Scenario, mission_options, with_members_option
 
 
 def _node(scenario: Scenario, graph: _core.OperatingGraph, value: Any, name: str) -> int:
@@ -56,15 +56,18 @@ def run_fleet_mission(scenario: Scenario, seed: int = 0, reallocate: Optional[bo
         raise ValueError("scenario.vehicles = []: a fleet scenario needs [[vehicle]] tables (run_mission flies one)")
     if reallocate is not None and not isinstance(reallocate, bool):
         raise ValueError(f"reallocate = {_options.shown(reallocate)}: must be True or False")
+    scenario, options = with_members_option(scenario, options)
     graph = scenario.graph()
     truth = scenario.truth_field()
     forecast = scenario.forecast_field(seed) if scenario.forecast_error > 0 else truth
     vehicles = fleet_vehicles(scenario, graph, seed, options)
+    robust = any(v.options.policy == "robust" for v in vehicles)
+    members = scenario.forecast_ensemble(seed) if robust else []
     o = _core.FleetMissionOptions()
     o.planner.seed = seed
     o.reallocate = scenario.fleet_reallocate if reallocate is None else reallocate
     o.losses = [_core.VehicleLoss(k, float(e["lost_at"])) for k, e in enumerate(scenario.vehicles) if "lost_at" in e]
-    return _core.FleetSupervisor(graph, forecast, vehicles, o).run(truth)
+    return _core.FleetSupervisor(graph, forecast, vehicles, o, forecast_members=members).run(truth)
 
 
 def fleet_report_to_dict(report: _core.FleetReport, names: Optional[Sequence[str]] = None) -> Dict[str, Any]:

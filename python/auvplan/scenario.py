@@ -49,7 +49,7 @@ def _toml_value(value: Any) -> str:
 _MISSION_DEFAULTS = _core.MissionOptions()
 #: The scenario keys that set MissionOptions fields of the same name.
 POLICY_SETTINGS = ("reserve", "early_gain", "forecast_margin", "learn_forecast_error", "bias_prior_sd",
-                   "leg_error_sd", "robust_sigmas", "robust_slack", "reroute_tolerance")
+                   "leg_error_sd", "unresolved_sd", "robust_sigmas", "robust_slack", "reroute_tolerance")
 
 
 @dataclasses.dataclass
@@ -74,16 +74,28 @@ class Scenario:
     #: their radius and their radii and circulations change by this fraction (normal, seeded).
     #: 0: the planners see the truth, as in the paper.
     forecast_error: float = 0.0
+    #: With a currents file, forecast_error is the forecast's error as a fraction of the data's RMS
+    #: speed: a seeded, divergence-free perturbation correlated over forecast_correlation_length
+    #: metres, the features first moved by forecast_displacement metres (sd per axis); see
+    #: auvplan.currents.perturbed. It needs a regular grid (currents_resolution > 0).
+    forecast_correlation_length: float = 10000.0
+    forecast_displacement: float = 0.0
     policy: str = "paper"
+    #: Robust policy: the forecast members it reads (forecast_ensemble: with forecast_error > 0 the
+    #: forecast perturbed again by the same error model, seeded); 0, or forecast_error 0: none, and
+    #: leg_error_sd stands for the forecast's error.
+    forecast_members: int = 32
     #: The supervisor's policy settings (MissionOptions; docs/mission.md): reserve policy reserve,
     #: early_gain, forecast_margin, learn_forecast_error; robust policy bias_prior_sd, leg_error_sd,
-    #: robust_sigmas, robust_slack; paper policy reroute_tolerance. run_mission's options override them.
+    #: unresolved_sd, robust_sigmas, robust_slack; paper policy reroute_tolerance. run_mission's
+    #: options override them.
     reserve: float = _MISSION_DEFAULTS.reserve
     early_gain: float = _MISSION_DEFAULTS.early_gain
     forecast_margin: float = _MISSION_DEFAULTS.forecast_margin
     learn_forecast_error: bool = _MISSION_DEFAULTS.learn_forecast_error
     bias_prior_sd: float = _MISSION_DEFAULTS.bias_prior_sd
     leg_error_sd: float = _MISSION_DEFAULTS.leg_error_sd
+    unresolved_sd: float = _MISSION_DEFAULTS.unresolved_sd
     robust_sigmas: float = _MISSION_DEFAULTS.robust_sigmas
     robust_slack: float = _MISSION_DEFAULTS.robust_slack
     reroute_tolerance: float = _MISSION_DEFAULTS.reroute_tolerance
@@ -172,6 +184,10 @@ class Scenario:
             raise ValueError(f"policy = {self.policy!r}: must be 'paper', 'reserve' or 'robust'")
         if not isinstance(self.learn_forecast_error, bool):
             raise ValueError(f"learn_forecast_error = {_options.shown(self.learn_forecast_error)}: must be true or false")
+        if isinstance(self.forecast_members, bool) or not isinstance(self.forecast_members, int) or not (
+                self.forecast_members == 0 or 2 <= self.forecast_members <= 1000):
+            raise ValueError(f"forecast_members = {_options.shown(self.forecast_members)}: must be 0 (none) or an "
+                             "integer from 2 to 1000")
         if not self.leg_error_sd > 0:
             raise ValueError(f"leg_error_sd = {self.leg_error_sd}: must be positive")
         _options.seed_value(self.seed)
@@ -211,9 +227,13 @@ class Scenario:
             raise ValueError(f"vehicles = {_options.shown(self.vehicles)}: must be a list of [[vehicle]] tables")
         for k, entry in enumerate(self.vehicles):
             _check_vehicle_entry(self, k, entry)
-        if self.currents and self.forecast_error:
-            raise ValueError(f"forecast_error = {self.forecast_error}: the forecast-error model perturbs the "
-                             "synthetic vortices; with a currents file the forecast is the data (set it to 0)")
+        for name in ("forecast_correlation_length", "forecast_displacement"):
+            value = getattr(self, name)
+            positive = name == "forecast_correlation_length"
+            if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value) or (
+                    value <= 0 if positive else value < 0):
+                raise ValueError(f"{name} = {_options.shown(value)}: must be "
+                                 f"{'positive' if positive else 'non-negative'} and finite")
 
     # -- files -------------------------------------------------------------------------------------
     def _path(self, name: str) -> Path:
@@ -391,19 +411,66 @@ class Scenario:
 
     def forecast_field(self, seed: Optional[int] = None) -> _core.GridCurrentField:
         """The current the planners see: the truth, or with forecast_error > 0 the truth's vortices
-        perturbed (seeded by `seed`, default the scenario's)."""
+        perturbed (seeded by `seed`, default the scenario's); with a currents file, the data with
+        the gridded forecast-error model's error (auvplan.currents.perturbed)."""
         self.validate()
+        seed = self.seed if seed is None else _options.seed_value(seed)
         if self.currents:
-            return self._obstructed(self._data_field())
+            data = self._data_field()
+            return self._obstructed(data if self.forecast_error == 0.0 else self._perturbed_data(data, [seed]))
         truth = self._vortices()
         if self.forecast_error == 0.0:
             return self._obstructed(self._sampled(truth))
-        rng = np.random.default_rng(self.seed if seed is None else _options.seed_value(seed))
+        return self._obstructed(self._sampled(self._perturbed(truth, np.random.default_rng(seed))))
+
+    def forecast_ensemble(self, seed: Optional[int] = None, members: Optional[int] = None) -> list:
+        """The robust policy's forecast members: the forecast (forecast_field(seed)) perturbed again
+        by the same error model, `members` times (default forecast_members), each seeded by (seed,
+        its index). What the forecast knows of its own error is its error model, not the truth: the
+        members scatter about the forecast as the forecast scatters about the truth (with a
+        currents file, the gridded model's error added again). Empty when forecast_error is 0 (the
+        forecast is the truth) or members is 0."""
+        self.validate()
+        n = self.forecast_members if members is None else members
+        if isinstance(n, bool) or not isinstance(n, int) or n < 0:
+            raise ValueError(f"members = {_options.shown(n)}: must be a non-negative integer")
+        if self.forecast_error == 0.0 or n == 0:
+            return []
+        seed = self.seed if seed is None else _options.seed_value(seed)
+        if self.currents:
+            forecast = self._perturbed_data(self._data_field(), [seed])
+            return [self._obstructed(self._perturbed_data(forecast, [seed, 1, k])) for k in range(n)]
+        forecast = self._perturbed(self._vortices(), np.random.default_rng(seed))
+        return [self._obstructed(self._sampled(self._perturbed(forecast, np.random.default_rng([seed, 1, k]))))
+                for k in range(n)]
+
+    def _perturbed_data(self, field: _core.CurrentField, seeds: list) -> _core.GridCurrentField:
+        """The gridded forecast-error model on the data (auvplan.currents.perturbed): an error of
+        forecast_error times the data's RMS speed, seeded by `seeds`."""
+        from . import currents
+
+        if not isinstance(field, _core.GridCurrentField):
+            raise ValueError(f"forecast_error = {self.forecast_error}: the gridded forecast-error model needs the "
+                             "currents on a regular grid; set currents_resolution (m)")
+        x, y = np.meshgrid(field.x, field.y)
+        speeds = []
+        for t in (field.t if len(field.t) else [0.0]):
+            for z in (field.z if len(field.z) else [0.0]):
+                w = field.velocity(np.column_stack([x.ravel(), y.ravel(), np.full(x.size, z)]), float(t))
+                speeds.append(np.sum(w ** 2, axis=1)[np.all(np.isfinite(w), axis=1)])
+        rms = math.sqrt(float(np.mean(np.concatenate(speeds)))) if speeds else 0.0
+        seed = int(np.random.SeedSequence(seeds).generate_state(1)[0])
+        return currents.perturbed(field, self.forecast_error * rms, self.forecast_correlation_length,
+                                  self.forecast_displacement, seed)
+
+    def _perturbed(self, vortices: _core.LambVortexField, rng: np.random.Generator) -> _core.LambVortexField:
+        """The forecast-error model: centres moved by forecast_error of their radius, radii and
+        circulations changed by that fraction (normal)."""
         e = self.forecast_error
-        radii = truth.radii * np.exp(e * rng.standard_normal(len(truth.radii)))
-        centers = truth.centers + e * truth.radii[:, None] * rng.standard_normal(truth.centers.shape)
-        circulations = truth.circulations * (1.0 + e * rng.standard_normal(len(truth.circulations)))
-        return self._obstructed(self._sampled(_core.LambVortexField(centers, radii, circulations)))
+        radii = vortices.radii * np.exp(e * rng.standard_normal(len(vortices.radii)))
+        centers = vortices.centers + e * vortices.radii[:, None] * rng.standard_normal(vortices.centers.shape)
+        circulations = vortices.circulations * (1.0 + e * rng.standard_normal(len(vortices.circulations)))
+        return _core.LambVortexField(centers, radii, circulations)
 
     def node_names(self) -> list:
         """One name per node of graph(): the waypoints' names, or the node numbers ("0", "1", ...)
@@ -572,7 +639,8 @@ def run_mission(scenario: Scenario, seed: int = 0, **options: Any) -> _core.Miss
 
     seed: the planners' seed (and the forecast error's). options: policy ("paper" | "reserve" |
     "robust"), reserve, early_gain, forecast_margin, learn_forecast_error (reserve), bias_prior_sd,
-    leg_error_sd, robust_sigmas, robust_slack (robust), reroute_tolerance (paper),
+    leg_error_sd, unresolved_sd, robust_sigmas, robust_slack, forecast_members (robust: the
+    members of forecast_ensemble it reads), reroute_tolerance (paper),
     charge_compute_time, and the planners' options prefixed route_ or path_
     (route_objective "score_fill" (default) | "score" | "time_fit", route_solver, route_kicks,
     path_solver, path_iterations, ...). The scenario's [planners] table sets these options too;
@@ -580,10 +648,25 @@ def run_mission(scenario: Scenario, seed: int = 0, **options: Any) -> _core.Miss
     """
     seed = _options.seed_value(seed)
     scenario.validate()
+    scenario, options = with_members_option(scenario, options)
     o = mission_options(scenario, seed, {**scenario.planners, **options}, "run_mission")
     graph = scenario.graph()
     start, target = scenario.endpoints(graph)
     truth = scenario.truth_field()
     forecast = scenario.forecast_field(seed) if scenario.forecast_error > 0 else truth
-    supervisor = _core.MissionSupervisor(graph, forecast, scenario.vehicle(), scenario.battery_time, start, target, o)
+    members = scenario.forecast_ensemble(seed) if o.policy == "robust" else []
+    supervisor = _core.MissionSupervisor(graph, forecast, scenario.vehicle(), scenario.battery_time, start, target, o,
+                                         forecast_members=members)
     return supervisor.run(truth)
+
+
+def with_members_option(scenario: Scenario, options: dict) -> tuple:
+    """run_mission's forecast_members option is the scenario's key of that name: a copy of the
+    scenario with it set, and the other options."""
+    if "forecast_members" not in options:
+        return scenario, options
+    options = dict(options)
+    copy = dataclasses.replace(scenario, forecast_members=options.pop("forecast_members"))
+    copy.__dict__.update({k: v for k, v in scenario.__dict__.items() if k.startswith("_")})
+    copy.validate()
+    return copy, options

@@ -236,6 +236,15 @@ MissionOptions by_hand(ReroutePolicy policy, double reserve = 0.0) {
     o.forecast_margin = 0.0;
     return o;
 }
+
+// The robust policy with round priors for hand computation: bias and leg error sd 0.05, 4 sigmas.
+MissionOptions robust_by_hand() {
+    MissionOptions o = by_hand(ReroutePolicy::Robust);
+    o.bias_prior_sd = 0.05;
+    o.leg_error_sd = 0.05;
+    o.robust_sigmas = 4.0;
+    return o;
+}
 }  // namespace
 
 TEST(MissionByHand, PaperPolicyReroutesOnlyOnAnOverrunAndDropsWhatNoLongerFits) {
@@ -382,18 +391,21 @@ TEST(MissionByHand, ReservePolicyDecisions) {
 }
 
 TEST(MissionByHand, RobustPolicyTakesTheWayHomeWhenALateLegShowsTheForecastOptimistic) {
-    // Priors: bias sd 0.05, leg noise sd 0.05 at 600 s (kappa 1.5 s); 4 sigmas. At the start the
-    // bias is unknown: routes fill the battery at the forecast (the learnt mean, 0), so 0-1-3-2
-    // (2 414.2 s); its first leg keeps a way home, 0-1 then 1-2 (2 000 s): exp(4 sqrt(0.0025 +
-    // 1.5 / 2 000)) x 2 000 = 2 512.3 s of 2 900.
+    // No members: each leg's log error sd 0.05, independent; bias prior sd 0.05; 4 sigmas. In still
+    // water at 1 m/s a leg's local path takes its length. At the start routes fill the battery at
+    // the forecast (the learnt mean, 0): 0-1-3-2 (2 414.2 s). Its first leg keeps a way home, 0-1
+    // then 1-2: sd^2 = 0.0025 (bias) + 2 x 1 000^2 x 0.0025 / 2 000^2 = 0.00375, exp(4 x 0.0612)
+    // x 2 000 = 2 555 s of 2 900; so do its later legs flown at the mean (1-3-2 at 1 807 s of 1 900,
+    // 3-2 at 938 s of 1 193).
     const Diamond d;
-    MissionSupervisor m(d.graph, d.still, d.vehicle, 2900.0, 0, 2, by_hand(ReroutePolicy::Robust));
+    MissionSupervisor m(d.graph, d.still, d.vehicle, 2900.0, 0, 2, robust_by_hand());
     EXPECT_EQ(m.planned_route(), (std::vector<int>{0, 1, 3, 2}));
+    EXPECT_EQ(m.n_forecast_members(), 0);
     m.plan_next_leg();
-    m.report_leg(1250.0);  // 25 % late: the bias's posterior mean 0.625 log(1.25) = 0.139, var 0.00094
-    // The rest at the mean, exp(0.139) x 1 414.2 = 1 626 s, still fits the 1 650 left, but after
-    // 1-3 the way home 3-2 would not: exp(0.139 + 4 sqrt(0.00094 + 1.5 / 1 414.2)) x 1 414.2 =
-    // 1 944 s. Re-planned: 1-3 is ruled out, 1-2 keeps a way home (1 401 s).
+    m.report_leg(1250.0);  // 25 % late: the bias's posterior mean log(1.25) / 2 = 0.1116, var 0.00125
+    // The rest at the mean, exp(0.1116) x 1 414.2 = 1 581 s, still fits the 1 650 left, but after
+    // 1-3 the way home 3-2 would not: exp(0.1116 + 4 sqrt(0.00125 + 0.00125)) x 1 414.2 = 1 931 s.
+    // Re-planned: 1-3 is ruled out, 1-2 keeps a way home (exp(0.1116 + 4 x 0.0612) x 1 000 = 1 429 s).
     MissionReport r = m.report();
     ASSERT_EQ(r.reroutes.size(), 1u);
     EXPECT_NE(r.reroutes[0].reason.find("way home"), std::string::npos) << r.reroutes[0].reason;
@@ -419,16 +431,17 @@ TEST(MissionByHand, RobustPolicyTakesTheWayHomeWhenALateLegShowsTheForecastOptim
 
 TEST(MissionByHand, RobustPolicyBuysNodesWhenTheForecastProvesPessimistic) {
     // 2 sigmas, 2 410 s: the detour (2 414.2 s) does not fit at the forecast; 0-1-2 does and
-    // keeps its way home (exp(2 x 0.057) x 2 000 = 2 241.5 s at the quantile).
+    // keeps its way home (exp(2 x 0.0612) x 2 000 = 2 261 s at the quantile).
     const Diamond d;
-    MissionOptions o = by_hand(ReroutePolicy::Robust);
+    MissionOptions o = robust_by_hand();
     o.robust_sigmas = 2.0;
     MissionSupervisor m(d.graph, d.still, d.vehicle, 2410.0, 0, 2, o);
     EXPECT_EQ(m.planned_route(), (std::vector<int>{0, 1, 2}));
     m.plan_next_leg();
-    m.report_leg(800.0);  // 20 % early: posterior mean 0.625 log(0.8) = -0.139
-    // 1-2 at the mean takes exp(-0.139) x 1 000 = 870 s of 1 610: 740 s of slack, re-plan; the
-    // detour takes 1 230 s at the mean and keeps its way home (1 345 s at the quantile): bought.
+    m.report_leg(800.0);  // 20 % early: posterior mean log(0.8) / 2 = -0.1116
+    // 1-2 at the mean takes exp(-0.1116) x 1 000 = 894 s of 1 610: 716 s left where 410 s were
+    // planned, re-plan; the detour takes 1 265 s at the mean and keeps its way home (1 398 s at
+    // the quantile): bought.
     MissionReport r = m.report();
     ASSERT_EQ(r.reroutes.size(), 1u);
     EXPECT_NE(r.reroutes[0].reason.find("buy more nodes"), std::string::npos) << r.reroutes[0].reason;
@@ -443,12 +456,36 @@ TEST(MissionByHand, RobustPolicyBuysNodesWhenTheForecastProvesPessimistic) {
     EXPECT_NEAR(r.remaining_time, 2410.0 - 800.0 - 0.8 * d.detour, 1e-6);
 }
 
+TEST(MissionByHand, RobustPolicyJudgesTheWayHomeByTheForecastMembers) {
+    // Defaults (3 sigmas, bias prior sd 0.02; without members each leg's sd 0.06, with members
+    // their spread plus 0.01 unresolved), 2 200 s, the only way 0-1-2 (2 000 s). Without members:
+    // sd^2 = 0.0004 + 2 x 1 000^2 x 0.0036 / 2 000^2 = 0.0022, exp(3 x 0.0469) x 2 000 = 2 302 s:
+    // it does not set out. Members that agree (two still-water copies): sd^2 = 0.0004 + 0.00005,
+    // 2 131 s: it does. Members 0.3 m/s east and west of it disagree by a factor of two on every
+    // leg: it does not.
+    const Diamond d;
+    MissionOptions o = by_hand(ReroutePolicy::Robust);
+    MissionSupervisor alone(d.graph, d.still, d.vehicle, 2200.0, 0, 2, o);
+    EXPECT_EQ(alone.report().status, MissionStatus::InfeasibleStart);
+    const UniformCurrentField still{0.0, 0.0}, east{0.3, 0.0}, west{-0.3, 0.0};
+    MissionSupervisor agreed(d.graph, d.still, d.vehicle, 2200.0, 0, 2, o, {&still, &still});
+    EXPECT_EQ(agreed.n_forecast_members(), 2);
+    EXPECT_FALSE(agreed.done());
+    EXPECT_EQ(agreed.planned_route(), (std::vector<int>{0, 1, 2}));
+    MissionSupervisor split(d.graph, d.still, d.vehicle, 2200.0, 0, 2, o, {&east, &west});
+    EXPECT_EQ(split.report().status, MissionStatus::InfeasibleStart);
+    EXPECT_THROW(MissionSupervisor(d.graph, d.still, d.vehicle, 2200.0, 0, 2, o, {&still}), std::invalid_argument);
+    // Other policies do not read members.
+    MissionSupervisor paper(d.graph, d.still, d.vehicle, 2200.0, 0, 2, by_hand(ReroutePolicy::Paper), {&east, &west});
+    EXPECT_EQ(paper.n_forecast_members(), 0);
+}
+
 TEST(MissionByHand, RobustPolicyRefusesToStartWithoutAWayHome) {
     // With 2 300 s the only way, 0-1-2 (2 000 s), fits at the forecast but not at the quantile
-    // (2 512.3 s): the robust policy does not set out (nothing is lost by not setting out), and
+    // (2 555 s): the robust policy does not set out (nothing is lost by not setting out), and
     // says why; the paper policy does.
     const Diamond d;
-    MissionSupervisor m(d.graph, d.still, d.vehicle, 2300.0, 0, 2, by_hand(ReroutePolicy::Robust));
+    MissionSupervisor m(d.graph, d.still, d.vehicle, 2300.0, 0, 2, robust_by_hand());
     EXPECT_TRUE(m.done());
     EXPECT_EQ(m.report().status, MissionStatus::InfeasibleStart);
     EXPECT_NE(m.report().message.find("pessimistic quantile"), std::string::npos) << m.report().message;

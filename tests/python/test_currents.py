@@ -350,3 +350,82 @@ def test_packed_values_in_a_dataset_opened_raw(tmp_path):
     assert np.isnan(field.sample([[2000.0, 0.0, 0.0]])[0, 0])
     with pytest.raises(ValueError, match="coordinate values"):
         ap.currents.from_dataset(xr.Dataset({"u": (("y", "x"), np.zeros((2, 2))), "v": (("y", "x"), np.zeros((2, 2)))}))
+
+
+def _grid(nx=81, ny=61, land=False):
+    x = np.linspace(0.0, 40000.0, nx)
+    y = np.linspace(0.0, 30000.0, ny)
+    X, Y = np.meshgrid(x, y)
+    u, v = 0.3 * np.sin(Y / 5000.0), 0.2 * np.cos(X / 7000.0)
+    if land:
+        u[:, :5] = v[:, :5] = np.nan
+    return ap.GridCurrentField(x, y, u, v)
+
+
+def test_perturbed_field_is_a_seeded_correlated_divergence_free_error():
+    field = _grid(land=True)
+    a = ap.currents.perturbed(field, 0.1, 5000.0, seed=1)
+    again = ap.currents.perturbed(field, 0.1, 5000.0, seed=1)
+    other = ap.currents.perturbed(field, 0.1, 5000.0, seed=2)
+    rng = np.random.default_rng(0)
+    pts = np.column_stack([rng.uniform(3000, 38000, 2000), rng.uniform(1000, 29000, 2000), np.zeros(2000)])
+    base = field.velocity(pts)
+    d = a.velocity(pts) - base
+    np.testing.assert_array_equal(d, again.velocity(pts) - base)  # seeded
+    assert not np.allclose(d, other.velocity(pts) - base)
+    rms = np.sqrt(np.mean(np.sum(d ** 2, axis=1)))
+    assert 0.07 < rms < 0.13  # the amplitude asked for
+    # Divergence-free (up to the grid's interpolation): du/dx + dv/dy small against each term.
+    h = 1.0
+    q = pts[:200]
+    dx = (a.velocity(q + [h, 0, 0]) - field.velocity(q + [h, 0, 0]) - a.velocity(q - [h, 0, 0])
+          + field.velocity(q - [h, 0, 0])) / (2 * h)
+    dy = (a.velocity(q + [0, h, 0]) - field.velocity(q + [0, h, 0]) - a.velocity(q - [0, h, 0])
+          + field.velocity(q - [0, h, 0])) / (2 * h)
+    assert np.median(np.abs(dx[:, 0] + dy[:, 1])) < 0.2 * np.median(np.abs(dx[:, 0]))
+    # Correlated over the correlation length: close points err alike, far ones independently.
+    def corr(offset):
+        p2 = pts + [offset, 0.0, 0.0]
+        keep = p2[:, 0] < 39000
+        e1, e2 = d[keep, 0], (a.velocity(p2[keep]) - field.velocity(p2[keep]))[:, 0]
+        return np.corrcoef(e1, e2)[0, 1]
+    assert corr(1000.0) > 0.8 and abs(corr(20000.0)) < 0.4
+    # Land stays land; moved features keep land where it was.
+    moved = ap.currents.perturbed(field, 0.0, 5000.0, displacement=3000.0, seed=4)
+    on_land = np.array([[500.0, 15000.0, 0.0]])
+    assert np.all(np.isnan(a.velocity(on_land))) and np.all(np.isnan(moved.velocity(on_land)))
+    assert not np.allclose(moved.velocity(pts), base)  # displaced, no added current
+    for kwargs, match in (({"amplitude": -0.1, "correlation_length": 1.0}, "amplitude"),
+                          ({"amplitude": 0.1, "correlation_length": 0.0}, "correlation_length"),
+                          ({"amplitude": 0.1, "correlation_length": 1.0, "displacement": math.inf}, "displacement")):
+        with pytest.raises(ValueError, match=match):
+            ap.currents.perturbed(field, **kwargs)
+    with pytest.raises(ValueError, match="GridCurrentField"):
+        ap.currents.perturbed(ap.UniformCurrentField(0.1, 0.0), 0.1, 1000.0)
+
+
+def test_ensemble_members_are_read_one_by_one():
+    x = np.linspace(0, 20000, 21)
+    y = np.linspace(0, 10000, 11)
+    u = np.stack([np.full((11, 21), 0.1 * k) for k in range(3)])
+    ds = xr.Dataset({"u": (("realization", "y", "x"), u), "v": (("realization", "y", "x"), np.zeros_like(u))},
+                    coords={"x": ("x", x, {"units": "m"}), "y": ("y", y, {"units": "m"})})
+    members = ap.currents.ensemble_members(ds)
+    at = np.array([[5000.0, 5000.0, 0.0]])
+    assert [round(float(m.velocity(at)[0, 0]), 6) for m in members] == [0.0, 0.1, 0.2]
+    assert float(ap.currents.from_dataset(ds, member=2).velocity(at)[0, 0]) == pytest.approx(0.2)
+    with pytest.raises(ValueError, match="3 ensemble members"):
+        ap.currents.from_dataset(ds)  # never averaged or read as another axis
+    with pytest.raises(ValueError, match="member = 3"):
+        ap.currents.from_dataset(ds, member=3)
+    with pytest.raises(ValueError, match="no ensemble members"):
+        ap.currents.from_dataset(ds.isel(realization=0), member=0)
+    with pytest.raises(ValueError, match="no ensemble members"):
+        ap.currents.ensemble_members(ds.isel(realization=0))
+    # Members are what the robust policy reads.
+    graph = ap.OperatingGraph(np.array([[1000.0, 5000.0, 0.0], [10000.0, 5000.0, 0.0], [19000.0, 5000.0, 0.0]]),
+                              np.array([[0, 1], [1, 2]]))
+    o = ap.MissionOptions()
+    o.policy = "robust"
+    sup = ap.MissionSupervisor(graph, members[1], ap.Vehicle.paper(), 20000.0, 0, 2, o, forecast_members=members)
+    assert sup.n_forecast_members == 3

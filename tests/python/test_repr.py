@@ -21,7 +21,7 @@ def test_every_public_class_has_a_repr_of_its_own(cls):
 
 def test_options_print_every_setting():
     text = repr(ap.MissionOptions())
-    assert text.startswith("MissionOptions(") and "policy='paper'" in text and "robust_sigmas=4" in text
+    assert text.startswith("MissionOptions(") and "policy='paper'" in text and "robust_sigmas=3" in text
     assert "kicks=5000" in repr(ap.RoutePlannerOptions()) and "threads=1" in repr(ap.RoutePlannerOptions())
     for cls in (ap.LocalPathOptions, ap.LocalPathProblemOptions, ap.MapBounds, ap.PathCostOptions,
                 ap.ReferencePlannerOptions):

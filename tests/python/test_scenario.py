@@ -1,10 +1,13 @@
 import math
+from pathlib import Path
 
+import numpy as np
 import pytest
 
 import auvplan as ap
 
 QUICK = dict(path_iterations=15, path_polish_evaluations=100, route_kicks=100)
+DATA = Path(__file__).resolve().parents[2] / "data" / "ocean"
 
 
 def test_paper_scenario_is_the_papers_set_up():
@@ -104,7 +107,7 @@ def test_policy_settings_are_scenario_keys(tmp_path):
     assert ap.Scenario.load(path) == s
     defaults = ap.MissionOptions()
     for name in ("reserve", "early_gain", "forecast_margin", "learn_forecast_error", "bias_prior_sd", "leg_error_sd",
-                 "robust_sigmas", "robust_slack", "reroute_tolerance"):
+                 "unresolved_sd", "robust_sigmas", "robust_slack", "reroute_tolerance"):
         assert getattr(ap.Scenario(), name) == getattr(defaults, name), name
     with pytest.raises(ValueError, match="robust_sigmas"):
         ap.Scenario.from_toml("[scenario]\nrobust_sigmas = -1.0\n")
@@ -117,6 +120,72 @@ def test_policy_settings_are_scenario_keys(tmp_path):
     assert r.policy == "robust"
     with pytest.raises(ValueError, match="robust_sigmas"):
         ap.run_mission(s, robust_sigmas=-2.0, **QUICK)
+
+
+def test_forecast_ensemble_scatters_about_the_forecast():
+    # The members are the forecast perturbed again by the scenario's error model: seeded, as many as
+    # forecast_members, none for an exact forecast; the robust policy reads them, the others not.
+    s = ap.Scenario.paper(4)
+    assert s.forecast_ensemble(4) == []  # forecast_error 0: the forecast is the truth
+    s.forecast_error = 0.2
+    members = s.forecast_ensemble(4, members=3)
+    assert len(members) == 3 and len(s.forecast_ensemble(4)) == s.forecast_members == 32
+    graph, vehicle = s.graph(), s.vehicle()
+    forecast = ap.expected_edge_times(graph, vehicle, field=s.forecast_field(4))
+    truth = ap.expected_edge_times(graph, vehicle, field=s.truth_field())
+    times = [ap.expected_edge_times(graph, vehicle, field=m) for m in s.forecast_ensemble(4, members=8)]
+    again = ap.expected_edge_times(graph, vehicle, field=s.forecast_ensemble(4, members=1)[0])
+    np.testing.assert_array_equal(again, times[0])  # seeded
+    ok = np.isfinite(forecast) & np.isfinite(truth) & np.all(np.isfinite(times), axis=0)
+    spread = np.std(np.log(np.array(times)[:, ok] / forecast[ok]), axis=0)
+    error = np.abs(np.log(truth[ok] / forecast[ok]))
+    # The members' spread is the size of the forecast's error (same model, same amplitude) ...
+    assert 0.5 < np.median(spread) / np.median(error) < 3.0
+    # ... and larger where the error is: the legs with the widest spread have the largest errors.
+    wide = spread > np.median(spread)
+    assert np.mean(error[wide]) > 1.3 * np.mean(error[~wide])
+    with pytest.raises(ValueError, match="forecast_members"):
+        ap.Scenario.from_toml("[scenario]\nforecast_members = 1\n")
+    with pytest.raises(ValueError, match="forecast_members"):
+        ap.run_mission(s, forecast_members=-3, **QUICK)
+    with pytest.raises(ValueError, match="members"):
+        s.forecast_ensemble(4, members=-1)
+    with pytest.raises(ValueError, match="unresolved_sd"):
+        ap.Scenario.from_toml("[scenario]\nunresolved_sd = -0.1\n")
+    sup = ap.MissionSupervisor(graph, s.forecast_field(4), vehicle, s.battery_time, *s.endpoints(graph),
+                               _robust(), forecast_members=members)
+    assert sup.n_forecast_members == 3
+    r = ap.run_mission(s, seed=4, policy="robust", forecast_members=4, **QUICK)
+    assert r.status in ("completed", "infeasible_start")
+
+
+def test_forecast_error_on_real_data_is_the_gridded_model():
+    # With a currents file, forecast_error perturbs the data (auvplan.currents.perturbed): seeded,
+    # on a regular grid only, and its members are that model applied again.
+    s = ap.Scenario(waypoints=str(DATA / "wa_waypoints.csv"), currents=str(DATA / "gridded_current.nc"),
+                    start="A", target="H", battery_time=90000.0, forecast_error=0.3)
+    with pytest.raises(ValueError, match="currents_resolution"):
+        s.forecast_field(1)
+    s.currents_resolution = 2000.0
+    truth = s.truth_field()
+    pts = np.column_stack([truth.x[5:-5:7], truth.y[5:-5:7][:len(truth.x[5:-5:7])], np.zeros(len(truth.x[5:-5:7]))])
+    pts = pts[np.all(np.isfinite(truth.velocity(pts)), axis=1)]
+    assert len(pts) > 3
+    one, again, two = (s.forecast_field(k).velocity(pts) for k in (1, 1, 2))
+    np.testing.assert_array_equal(one, again)
+    assert not np.allclose(one, two) and not np.allclose(one, truth.velocity(pts))
+    members = s.forecast_ensemble(1, members=3)
+    assert len(members) == 3 and not np.allclose(members[0].velocity(pts), one)
+    with pytest.raises(ValueError, match="forecast_correlation_length"):
+        ap.Scenario.from_toml("[scenario]\nforecast_correlation_length = 0\n")
+    with pytest.raises(ValueError, match="forecast_displacement"):
+        ap.Scenario.from_toml("[scenario]\nforecast_displacement = -1\n")
+
+
+def _robust():
+    o = ap.MissionOptions()
+    o.policy = "robust"
+    return o
 
 
 def test_planner_options_are_a_scenario_table(tmp_path):

@@ -106,9 +106,11 @@ def test_bad_file_settings(scenario_dir, line, match):
         ap.run_mission(s, path_iterations=5)
 
 
-def test_a_currents_file_excludes_the_vortex_forecast_error(scenario_dir):
-    with pytest.raises(ValueError, match="forecast_error"):
-        ap.Scenario.from_toml('[scenario]\ncurrents = "x.nc"\nforecast_error = 0.1\n')
+def test_a_currents_file_takes_the_gridded_forecast_error(scenario_dir):
+    # With a currents file forecast_error is the gridded model's (test_scenario.py flies it on
+    # the shipped HYCOM file); its settings are checked when the file is read.
+    s = ap.Scenario.from_toml('[scenario]\ncurrents = "x.nc"\nforecast_error = 0.1\nforecast_displacement = 2000.0\n')
+    assert s.forecast_error == 0.1 and s.forecast_displacement == 2000.0
     with pytest.raises(ValueError, match="waypoints"):
         ap.Scenario.from_toml('[scenario]\nstart = "A"\n')
 

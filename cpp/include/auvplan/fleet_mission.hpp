@@ -70,8 +70,9 @@ struct FleetReport {
 class FleetSupervisor {
 public:
     /// Plans the first allocation in `planning_field`; graph and field must outlive it.
+    /// forecast_members: read by the vehicles under the robust policy (MissionSupervisor).
     FleetSupervisor(const OperatingGraph& graph, const CurrentField& planning_field, std::vector<FleetVehicle> vehicles,
-                    FleetMissionOptions options = {});
+                    FleetMissionOptions options = {}, const std::vector<const CurrentField*>& forecast_members = {});
 
     int size() const { return static_cast<int>(missions_.size()); }
     /// True when every vehicle reached its target, ran out, or was lost.

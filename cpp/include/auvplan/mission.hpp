@@ -4,11 +4,13 @@
 // expected. It can run a whole simulated mission, or be driven a leg at a time by vehicle
 // software that reports the leg time it measured.
 #include <functional>
+#include <map>
 #include <memory>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include <Eigen/Cholesky>
 #include <Eigen/Core>
 
 #include "auvplan/current.hpp"
@@ -53,21 +55,25 @@ struct MissionOptions {
     /// ... and by the bias the legs flown so far showed: their flown time over their planned
     /// time (never below 1), so that a forecast that proved optimistic is not trusted again.
     bool learn_forecast_error = true;
-    /// Robust policy: a leg's time is its expected time t_ij times exp(bias + noise), the bias
-    /// one per mission (how wrong the forecast is along the routes flown) and the noise one per
-    /// leg, of variance inversely proportional to the leg's time (errors build up along a path);
-    /// both are learnt from the legs flown (a normal-normal Bayesian update of the bias, the
-    /// noise from the slow legs' residuals), starting from these prior standard deviations (the
-    /// noise's for a leg of 600 s).
-    double bias_prior_sd = 0.05;
-    double leg_error_sd = 0.05;
-    /// Robust policy: the way home (the next leg, then the fastest path to the target) must fit
-    /// the remaining time at this many standard deviations of its predicted log time (the bias's
-    /// uncertainty and the legs' spread) above its mean.
-    double robust_sigmas = 4.0;
-    /// Robust policy: re-plan to buy nodes when the rest of the route at the learnt mean error
-    /// leaves at least this many seconds of the battery unused.
-    double robust_slack = 60.0;
+    /// Robust policy: a leg's time is its time in the planning field times exp(bias + error): the
+    /// bias one per mission (how wrong the forecast is along the routes flown, shared by its legs),
+    /// the error per leg. With forecast members (the constructor's `forecast_members`) a leg's
+    /// error is what the members say of it (their spread, correlated along a path as the members
+    /// are) plus an unresolved part of sd `unresolved_sd`, independent per leg; without members it
+    /// is independent per leg with sd `leg_error_sd`. The bias is learnt from the legs flown (a
+    /// normal-normal update from a prior of mean 0 and sd `bias_prior_sd`), and so is a factor on
+    /// the error's spread (from the legs that came in slower than the learnt mean, three legs'
+    /// worth of prior at 1).
+    double bias_prior_sd = 0.02;
+    double leg_error_sd = 0.06;
+    double unresolved_sd = 0.01;
+    /// Robust policy: the way home (the next leg, then the most robust path to the target) must
+    /// fit the remaining time at this many standard deviations of its predicted log time above its
+    /// mean.
+    double robust_sigmas = 3.0;
+    /// Robust policy: re-plan when the rest of the route at the learnt mean error leaves this many
+    /// seconds more (to buy nodes) or less (to plan the end again) than it was planned to leave.
+    double robust_slack = 30.0;
     /// Charge the planners' compute time against the battery.
     bool charge_compute_time = false;
     /// Paper policy: a leg is late (and the route re-planned) when it took more than its expected
@@ -131,9 +137,15 @@ struct MissionReport {
 
 class MissionSupervisor {
 public:
-    /// The supervisor plans in `planning_field`; graph and field must outlive it.
+    /// The supervisor plans in `planning_field`; graph and field must outlive it. The robust
+    /// policy also reads `forecast_members` (an ensemble forecast's members, or perturbed copies of
+    /// the forecast: ensemble_forecast()), here only: what each says of each edge's time is the
+    /// forecast's uncertainty there.
     MissionSupervisor(const OperatingGraph& graph, const CurrentField& planning_field, const Vehicle& vehicle,
-                      double battery_time, int start, int target, MissionOptions options = {});
+                      double battery_time, int start, int target, MissionOptions options = {},
+                      const std::vector<const CurrentField*>& forecast_members = {});
+    /// How many forecast members the robust policy reads (0: none given, or another policy).
+    int n_forecast_members() const { return static_cast<int>(member_log_ratios_.size()); }
 
     /// True when the target is reached or nothing more can be flown.
     bool done() const;
@@ -190,9 +202,14 @@ private:
     /// with the expected times times factor and without the edges first_legs.
     Route plan_robust(int node, double time_left, bool may_spend_margins,
                       const std::function<Route(double, double, const std::vector<int>&)>& attempt);
-    /// Robust policy: whether the leg from -> next, then the fastest path home from next on edges
-    /// not flown, fits time_left at the pessimistic quantile.
+    /// Robust policy: whether the leg from -> next, then the most robust path home from next (on
+    /// edges not flown), fits time_left at the pessimistic quantile.
     bool way_home_fits(int from, int next, double time_left) const;
+    /// Robust policy: that way home's time at the quantile (inf: none), also_flown edges blocked.
+    double way_home_time(int from, int next, const std::vector<int>& also_flown) const;
+    /// Robust policy: flown at the mean error `mean`, by how much the route's way-home tests after
+    /// its first leg would fail at worst (s; <= 0: none fails).
+    double route_deficit(const std::vector<int>& route, double time_left, double mean) const;
     void finish(MissionStatus status, const std::string& message);
     double remaining() const;
     double leg_expected_time(int from, int to) const;
@@ -202,14 +219,24 @@ private:
     /// bias under the reserve policy, until a plan needed it given up; under the robust policy
     /// the factor the last route was planned with (the learnt mean error).
     double forecast_factor() const;
-    /// Robust policy: the learnt error model (the bias's posterior mean and variance; kappa, a
-    /// path's noise variance times its time) and the factor exp(mean + sigmas * sd) for a path of
-    /// `path_time` seconds, sd^2 = variance + kappa / path_time.
+    /// Robust policy: the learnt error model: the bias's posterior mean and variance, and the factor
+    /// on the legs' error variance.
     struct ErrorModel {
-        double mean, variance, kappa;
+        double mean, variance, spread;
     };
     ErrorModel error_model() const;
-    double robust_factor(double path_time, double sigmas) const;
+    /// Robust policy: reads the members' edge times (constructor).
+    void read_members(const std::vector<const CurrentField*>& members);
+    /// exp(the learnt bias's mean): what the robust policy scales expected times by.
+    double robust_mean_factor() const;
+    /// Robust policy: a leg's error variance before the learnt spread (the members' variance plus
+    /// the unresolved part, or leg_error_sd^2 without members), inf where a member cannot fly it.
+    double leg_error_variance(int from, int to) const;
+    /// Robust policy: the time of the path `nodes` at `sigmas` standard deviations of its
+    /// predicted log time above its mean, each leg at its local path's time in the planning field.
+    double path_quantile(const std::vector<int>& nodes, double sigmas) const;
+    /// The local path's time of the leg from -> to in the planning field (planned once, cached).
+    double leg_path_time(int from, int to) const;
     /// The expected time (unscaled) of a route from index `from` on, and of one leg.
     double rest_time(const std::vector<int>& route, std::size_t from) const;
     double raw_leg_time(int from, int to) const;
@@ -231,8 +258,32 @@ private:
     bool reserve_spent_ = false;  ///< a plan needed the reserve
     double flown_planned_ = 0.0, flown_measured_ = 0.0;  ///< Σ planned and Σ flown leg times (s)
     bool factor_spent_ = false;     ///< a plan needed the forecast factor given up
-    std::vector<std::pair<double, double>> flown_log_ratios_;  ///< robust: (t_ij, log(flown / t_ij)) per leg
+    /// Robust policy: per member, log(member's edge time / t_ij) less the members' mean (t_ij
+    /// includes it), per edge direction; the flown legs' errors; the local path times of legs
+    /// looked at, and their compute time.
+    std::vector<Eigen::MatrixX2d> member_log_ratios_;
+    Eigen::MatrixX2d member_mean_;
+    struct FlownError {
+        double variance = 0.0;    ///< the leg's error variance before the learnt spread
+        double error = 0.0;       ///< log(flown / planned) less the members' mean
+        Eigen::VectorXd members;  ///< each member's (centred) log ratio on the leg
+    };
+    std::vector<FlownError> flown_errors_;
+    /// The flown legs' errors as one Gaussian (the bias, the members' covariance, the unresolved
+    /// part), factorised once per leg flown: what every path's prediction is conditioned on.
+    struct Conditioning {
+        std::size_t legs = static_cast<std::size_t>(-1);
+        double spread = 1.0, bias_mean = 0.0, bias_variance = 0.0;
+        Eigen::MatrixXd members;  ///< members x flown legs: their log ratios
+        Eigen::LDLT<Eigen::MatrixXd> covariance;
+        Eigen::VectorXd weights;  ///< covariance^-1 errors
+    };
+    mutable Conditioning conditioning_;
+    const Conditioning& conditioning() const;
+    mutable std::map<std::pair<int, int>, double> leg_path_times_;
+    mutable double leg_path_compute_ = 0.0;
     double robust_factor_ = 1.0;    ///< robust: the factor the route flown was planned with
+    double planned_slack_ = 0.0;    ///< robust: the time the route flown was planned to leave at the mean (s)
     std::string margin_note_;       ///< what the last plan had to give up, for its re-route record
     double last_budget_ = 0.0;    ///< the budget the last plan was given (s)
     bool has_path_ = false;

@@ -26,11 +26,21 @@ only the window asked for (``bbox``, ``time_range``, ``depth_range``) is read.
 
 ``from_points(table, ...)`` interpolates a CSV (or array) of scattered points onto a grid.
 
+- **Ensembles**: data with a members dimension (``member``, ``realization``, ECMWF's ``number``, ...;
+  ``MEMBER_DIMS``) are read one member at a time (``from_dataset(..., member=k)``; without it such
+  data are an error) or all at once, ``ensemble_members(data, ...)``: the robust policy's forecast
+  members.
+- **Forecast error**: ``perturbed(field, amplitude, correlation_length, displacement=0, seed=0)``, a
+  seeded, spatially correlated, divergence-free error added to a ``GridCurrentField`` (and its
+  features moved), for studies of a wrong forecast on real data and for ensembles made from one
+  forecast.
+
 Needs the ``data`` extra: ``pip install 'auvplan[data]'`` (xarray, dask, pyproj, scipy, netCDF4).
 """
 
-from ._dataset import from_dataset
+from ._dataset import MEMBER_DIMS, ensemble_members, from_dataset
+from ._perturb import perturbed
 from ._points import from_points
 from ._roms import STANDARD_DEPTHS
 
-__all__ = ["from_dataset", "from_points", "STANDARD_DEPTHS"]
+__all__ = ["from_dataset", "ensemble_members", "perturbed", "from_points", "MEMBER_DIMS", "STANDARD_DEPTHS"]

@@ -52,6 +52,52 @@ def _open_one(data: Any, which: str):
     raise ValueError(f"{which} = {type(data).__name__}: must be an xarray.Dataset or a path to a file")
 
 
+#: The dimension of an ensemble forecast's members (CF's realization, ECMWF's number, ...).
+MEMBER_DIMS = ("member", "members", "realization", "ensemble", "ensemble_member", "number", "member_id")
+
+
+def _member_dim(ds) -> Optional[str]:
+    found = [d for d in ds.dims if str(d).lower() in MEMBER_DIMS]
+    return str(found[0]) if found else None
+
+
+def _select_member(ds, member):
+    """The dataset of one ensemble member: a members dimension must be chosen from, never averaged
+    or read as another axis; a dimension of one member is taken as it is."""
+    dim = _member_dim(ds)
+    if dim is None:
+        if member is not None:
+            raise ValueError(f"member = {member!r}: the data have no ensemble members (no dimension named one "
+                             f"of {list(MEMBER_DIMS)})")
+        return ds
+    n = int(ds.sizes[dim])
+    if member is None:
+        if n == 1:
+            return ds.isel({dim: 0})
+        raise ValueError(f"data: {n} ensemble members (dimension {dim!r}): pass member=k (0 to {n - 1}), or read "
+                         "them all with auvplan.currents.ensemble_members")
+    if isinstance(member, bool) or not isinstance(member, (int, np.integer)) or not 0 <= member < n:
+        raise ValueError(f"member = {member!r}: must be an integer from 0 to {n - 1} (dimension {dim!r})")
+    return ds.isel({dim: int(member)})
+
+
+def ensemble_members(data: Any, **options: Any) -> list:
+    """Every member of an ensemble forecast file (a dimension named member, realization, number,
+    ...; MEMBER_DIMS) as its own field, read as from_dataset(data, member=k, **options) reads one:
+    the robust policy's forecast members (MissionSupervisor(..., forecast_members=...))."""
+    if "member" in options:
+        raise ValueError("member: ensemble_members reads every member; from_dataset(..., member=k) reads one")
+    ds, opened = _open_one(data, "data")
+    try:
+        dim = _member_dim(ds)
+        if dim is None:
+            raise ValueError(f"data: no ensemble members (no dimension named one of {list(MEMBER_DIMS)})")
+        return [from_dataset(ds, member=k, **options) for k in range(int(ds.sizes[dim]))]
+    finally:
+        if opened:
+            ds.close()
+
+
 def _check_policy(out_of_domain: str) -> None:
     if out_of_domain not in POLICIES:
         raise ValueError(f"out_of_domain = {out_of_domain!r}: must be one of {list(POLICIES)}")
@@ -173,7 +219,7 @@ def from_dataset(data: Any, *, u: Optional[str] = None, v: Optional[str] = None,
                  s_level: Optional[int] = None, out_of_domain: str = "error", grid: Any = None,
                  components: str = "auto", bbox: Optional[Sequence[float]] = None,
                  time_range: Optional[Sequence[float]] = None,
-                 depth_range: Optional[Sequence[float]] = None) -> _core.CurrentField:
+                 depth_range: Optional[Sequence[float]] = None, member: Optional[int] = None) -> _core.CurrentField:
     """The current field of a dataset or file (see auvplan.currents).
 
     u, v: the velocity variables (found when omitted). origin: (lat, lon) of the local frame for
@@ -190,7 +236,9 @@ def from_dataset(data: Any, *, u: Optional[str] = None, v: Optional[str] = None,
     angle). bbox: (lon_min, lat_min, lon_max, lat_max) in degrees (x/y in metres for data in
     metres), time_range: (start, end) in seconds of mission time, depth_range: (top, bottom) m:
     only that window is read (the nodes inside plus two on each side, the times and levels that
-    bracket the ranges), so a file of tens of GB can be used lazily.
+    bracket the ranges), so a file of tens of GB can be used lazily. member: the ensemble member
+    to read from data that carry several (a dimension named member, realization, number, ...);
+    such data are an error without it (ensemble_members reads them all).
     """
     _check_policy(out_of_domain)
     if components not in COMPONENTS:
@@ -199,6 +247,7 @@ def from_dataset(data: Any, *, u: Optional[str] = None, v: Optional[str] = None,
     try:
         if grid is not None:
             ds = _with_grid(ds, grid)
+        ds = _select_member(ds, member)
         return _read(ds, u, v, origin, resolution, time_origin, depths, s_level, out_of_domain, components, bbox,
                      time_range, depth_range)
     finally:
