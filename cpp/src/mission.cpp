@@ -263,9 +263,8 @@ double MissionSupervisor::leg_path_time(int from, int to) const {
     o.problem.cost.start_time = clock_;
     const LocalPath path = LocalPathPlanner(o).plan(graph_.position(from), graph_.position(to), field_, vehicle_);
     leg_path_compute_ += path.wall_time;
-    const int e = graph_.edge_index(from, to);
-    const double straight = edge_times_(e, graph_.edges()(e, 0) == from ? 0 : 1) /
-                            std::exp(member_mean_(e, graph_.edges()(e, 0) == from ? 0 : 1));
+    const auto [e, d] = directed_edge(from, to);
+    const double straight = edge_times_(e, d) / std::exp(member_mean_(e, d));
     const double t = path.status == LocalPathStatus::Feasible && std::isfinite(path.travel_time) && path.travel_time > 0.0
                          ? path.travel_time
                          : straight;
@@ -275,8 +274,7 @@ double MissionSupervisor::leg_path_time(int from, int to) const {
 
 double MissionSupervisor::leg_error_variance(int from, int to) const {
     if (member_log_ratios_.empty()) return options_.leg_error_sd * options_.leg_error_sd;
-    const int e = graph_.edge_index(from, to);
-    const int d = graph_.edges()(e, 0) == from ? 0 : 1;
+    const auto [e, d] = directed_edge(from, to);
     double sum2 = 0.0;
     for (const Eigen::MatrixX2d& r : member_log_ratios_) sum2 += r(e, d) * r(e, d);
     const double members = sum2 / static_cast<double>(member_log_ratios_.size() - 1);
@@ -299,8 +297,7 @@ double MissionSupervisor::path_quantile(const std::vector<int>& nodes, double si
     const double unresolved2 = member_log_ratios_.empty() ? options_.leg_error_sd * options_.leg_error_sd
                                                           : options_.unresolved_sd * options_.unresolved_sd;
     for (std::size_t k = 0; k < legs; ++k) {
-        const int e = graph_.edge_index(nodes[k], nodes[k + 1]);
-        const int d = graph_.edges()(e, 0) == nodes[k] ? 0 : 1;
+        const auto [e, d] = directed_edge(nodes[k], nodes[k + 1]);
         dirs[k] = {e, d};
         times[k] = leg_path_time(nodes[k], nodes[k + 1]) * std::exp(member_mean_(e, d));
         mean_time += times[k];
@@ -445,8 +442,13 @@ double MissionSupervisor::rest_time(const std::vector<int>& route, std::size_t f
 }
 
 double MissionSupervisor::raw_leg_time(int from, int to) const {
+    const auto [e, d] = directed_edge(from, to);
+    return edge_times_(e, d);
+}
+
+std::pair<int, int> MissionSupervisor::directed_edge(int from, int to) const {
     const int e = graph_.edge_index(from, to);
-    return edge_times_(e, graph_.edges()(e, 0) == from ? 0 : 1);
+    return {e, graph_.edges()(e, 0) == from ? 0 : 1};
 }
 
 bool MissionSupervisor::done() const { return finished_; }
@@ -552,8 +554,8 @@ void MissionSupervisor::report_leg(double measured_time) {
     if (options_.policy == ReroutePolicy::Robust) {
         // What the leg says of the error: its flown time against the path's time in the planning
         // field (the local path's own gain or loss on the straight leg is no forecast error).
-        const int e = graph_.edge_index(from, to);
-        const double mean = member_mean_(e, graph_.edges()(e, 0) == from ? 0 : 1);
+        const auto [e, d] = directed_edge(from, to);
+        const double mean = member_mean_(e, d);
         const double variance = leg_error_variance(from, to);
         const double planned_time = std::isfinite(planned) && planned > 0.0 ? planned : raw_leg_time(from, to) / std::exp(mean);
         if (planned_time > 0.0 && measured_time > 0.0 && std::isfinite(planned_time) && std::isfinite(variance)) {
@@ -562,7 +564,7 @@ void MissionSupervisor::report_leg(double measured_time) {
             f.error = std::log(measured_time / planned_time) - mean;
             f.members.resize(static_cast<Eigen::Index>(member_log_ratios_.size()));
             for (std::size_t m = 0; m < member_log_ratios_.size(); ++m)
-                f.members(static_cast<Eigen::Index>(m)) = member_log_ratios_[m](e, graph_.edges()(e, 0) == from ? 0 : 1);
+                f.members(static_cast<Eigen::Index>(m)) = member_log_ratios_[m](e, d);
             flown_errors_.push_back(std::move(f));
         }
         // Late: the rest no longer fits at the learnt mean; unsafe: the next leg leaves no way home

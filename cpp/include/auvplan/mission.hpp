@@ -240,6 +240,9 @@ private:
     /// The expected time (unscaled) of a route from index `from` on, and of one leg.
     double rest_time(const std::vector<int>& route, std::size_t from) const;
     double raw_leg_time(int from, int to) const;
+    /// The edge of the leg from -> to and its direction (0: as stored, 1: reversed): where the
+    /// leg's time is in the (edges x 2) tables.
+    std::pair<int, int> directed_edge(int from, int to) const;
 
     const OperatingGraph& graph_;
     const CurrentField& field_;
