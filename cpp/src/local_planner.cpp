@@ -445,7 +445,7 @@ LocalPath search(const LocalPathOptions& o, const Eigen::Vector3d& start, const 
         out.status = LocalPathStatus::Unreachable;
         const bool past_times = e.no_data_time > field.time_end() || e.no_data_time < field.time_begin();
         if (past_times && field.policy() == OutOfDomain::Error)
-            throw DomainError("the leg runs past the current data's times: its best path reaches t = " +
+            throw DataTimesError("the leg runs past the current data's times: its best path reaches t = " +
                               detail::to_text(e.no_data_time) + " s at (x = " + detail::to_text(e.no_data_at.x()) +
                               ", y = " + detail::to_text(e.no_data_at.y()) + ") but the data cover t in [" +
                               detail::to_text(field.time_begin()) + ", " + detail::to_text(field.time_end()) +

@@ -261,7 +261,7 @@ double MissionSupervisor::leg_path_time(int from, int to) const {
     if (found != leg_path_times_.end()) return found->second;
     LocalPathOptions o = options_.path;
     o.problem.cost.start_time = clock_;
-    const LocalPath path = LocalPathPlanner(o).plan(graph_.position(from), graph_.position(to), field_, vehicle_);
+    const LocalPath path = plan_leg(from, to, o);
     leg_path_compute_ += path.wall_time;
     const auto [e, d] = directed_edge(from, to);
     const double straight = edge_times_(e, d) / std::exp(member_mean_(e, d));
@@ -491,13 +491,28 @@ void MissionSupervisor::finish(MissionStatus status, const std::string& message)
                                    "first, " + std::to_string(first->from) + " -> " + std::to_string(first->to));
 }
 
+LocalPath MissionSupervisor::plan_leg(int from, int to, const LocalPathOptions& options) const {
+    try {
+        return LocalPathPlanner(options).plan(graph_.position(from), graph_.position(to), field_, vehicle_);
+    } catch (const DataTimesError& e) {
+        // The data cover the whole battery (require_data_times): a leg whose best path runs past
+        // their times ends after the battery does, an ordinary outcome (the battery runs out on
+        // it, or the way home does not fit), not an error.
+        LocalPath path;
+        path.status = LocalPathStatus::Unreachable;
+        path.travel_time = std::numeric_limits<double>::infinity();
+        path.message = std::string("it would end after the battery: ") + e.what();
+        return path;
+    }
+}
+
 const LocalPath& MissionSupervisor::plan_next_leg() {
     if (finished_) throw Error("MissionSupervisor::plan_next_leg: the mission is over (" + to_string(report_.status) + ")");
     const int from = route_[next_], to = route_[next_ + 1];
     LocalPathOptions o = options_.path;
     o.problem.cost.start_time = clock_;
     o.settings.set_seed(o.settings.foa.seed + report_.legs.size());  // each leg its own stream, reproducibly
-    next_path_ = LocalPathPlanner(o).plan(graph_.position(from), graph_.position(to), field_, vehicle_);
+    next_path_ = plan_leg(from, to, o);
     report_.path_compute_time += next_path_.wall_time;
     if (next_path_.status == LocalPathStatus::Feasible && std::isfinite(next_path_.travel_time) &&
         next_path_.travel_time > 0.0)
@@ -719,6 +734,10 @@ MissionReport MissionSupervisor::run(const CurrentField& truth) {
     require_data_times(truth, report_.battery_time, "truth");
     while (!done()) {
         const LocalPath& path = plan_next_leg();
+        if (path.points.rows() < 2) {  // no path to fly (it would end after the battery)
+            report_leg(std::numeric_limits<double>::infinity());
+            continue;
+        }
         PathCostOptions flown = options_.path.problem.cost;
         flown.start_time = clock_;
         report_leg(evaluate_path(path.points, truth, vehicle_, flown).travel_time);

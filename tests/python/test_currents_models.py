@@ -212,6 +212,31 @@ def test_mission_past_the_data_is_refused_or_reported():
     assert report.status == "completed" and any("data end at t = 1000" in w for w in report.warnings)
 
 
+def test_a_leg_that_would_end_after_the_data_runs_the_battery_out():
+    # Data and battery end at t = 3600 s; the current turns against the leg 1 -> 2 over the hour.
+    # A late first leg (2 300 s) still leaves the leg's expected 1 133 s, but flown from t = 2 300 s
+    # into the rising current its best path runs past the data's end: the battery runs out on it
+    # (an ordinary outcome, reported), where the planner alone raises DomainError.
+    x = np.linspace(0, 5000, 6)
+    u = np.zeros((2, 6, 6))
+    u[1] = -1.5
+    strict = ap.GridCurrentField(x, x, u, u, [0.0, 3600.0], out_of_domain="error")
+    graph = ap.OperatingGraph([[500, 500, 5], [2500, 2500, 5], [4500, 4500, 5]], [[0, 1], [1, 2], [0, 2]])
+    s = ap.MissionSupervisor(graph, strict, ap.Vehicle.paper(), 3600.0, 0, 2, ap.MissionOptions())
+    assert s.planned_route == [0, 1, 2]
+    s.plan_next_leg()
+    s.report_leg(2300.0)
+    assert not s.done() and s.planned_route == [1, 2]
+    path = s.plan_next_leg()
+    assert path.status == "unreachable" and path.travel_time == np.inf
+    assert "would end after the battery" in path.message and "data cover t in [0, 3600]" in path.message
+    s.report_leg(np.inf)
+    report = s.report()
+    assert report.status == "battery_exhausted" and "1 -> 2 could not be flown" in report.message
+    with pytest.raises(ap.DomainError, match="runs past the current data's times"):
+        ap.plan_local_path([2500, 2500, 5], [4500, 4500, 5], strict, ap.Vehicle.paper(), start_time=2300.0)
+
+
 @pytest.mark.parametrize("name", ["WCOFS_subset.nc", "gridded_current.nc", "wa_RTOFS_global.nc"])
 def test_real_files_agree_with_a_direct_interpolation(name):
     path = DATA / name

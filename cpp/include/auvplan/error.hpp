@@ -19,6 +19,13 @@ public:
     using Error::Error;
 };
 
+/// A leg planned past the current data's times under OutOfDomain::Error (Python: DomainError).
+/// The mission supervisor, whose data cover the battery, takes it as a leg the battery cannot
+/// finish.
+class DataTimesError : public DomainError {
+public:
+    using DomainError::DomainError;
+};
 /// A failure inside a third-party solver that is not an ordinary outcome.
 class SolverError : public Error {
 public:

@@ -235,6 +235,9 @@ private:
     /// Robust policy: the time of the path `nodes` at `sigmas` standard deviations of its
     /// predicted log time above its mean, each leg at its local path's time in the planning field.
     double path_quantile(const std::vector<int>& nodes, double sigmas) const;
+    /// The local path of the leg from -> to in the planning field; a path past the data's times
+    /// (DataTimesError) is an unreachable one with an infinite time.
+    LocalPath plan_leg(int from, int to, const LocalPathOptions& options) const;
     /// The local path's time of the leg from -> to in the planning field (planned once, cached).
     double leg_path_time(int from, int to) const;
     /// The expected time (unscaled) of a route from index `from` on, and of one leg.
