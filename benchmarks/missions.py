@@ -63,7 +63,7 @@ def forecast_study(n: int, error: float, workers: int, sigmas):
     return out
 
 
-def tradeoff_figure(studies, path: Path) -> None:
+def tradeoff_figure(studies, path: Path, scenario: str = "Scenario.paper") -> None:
     """Battery use against exhaustion rate: each policy a point, the robust sweep a curve."""
     import matplotlib
 
@@ -84,7 +84,7 @@ def tradeoff_figure(studies, path: Path) -> None:
                     label=f"{label}, forecast error {error}")
     ax.set_xlabel("missions that exhaust the battery (%)")
     ax.set_ylabel("mean battery use of completed missions (%)")
-    ax.set_title("Re-routing policies under a wrong forecast (Scenario.paper)")
+    ax.set_title(f"Re-routing policies under a wrong forecast ({scenario})", fontsize=10)
     ax.grid(alpha=0.3)
     ax.legend(fontsize=7)
     fig.tight_layout()
