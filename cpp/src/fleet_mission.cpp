@@ -245,7 +245,9 @@ FleetReport FleetSupervisor::run(const CurrentField& truth) {
             const LocalPath& path = missions_[k]->plan_next_leg();
             PathCostOptions cost = vehicles_[k].options.path.problem.cost;
             cost.start_time = missions_[k]->clock();
-            flown[k] = evaluate_path(path.points, truth, vehicles_[k].vehicle, cost).travel_time;
+            flown[k] = path.points.rows() < 2  // no path to fly: it would end after the battery
+                           ? std::numeric_limits<double>::infinity()
+                           : evaluate_path(path.points, truth, vehicles_[k].vehicle, cost).travel_time;
             arrival[k] = missions_[k]->clock() + flown[k];
             flying[k] = 1;
         }

@@ -235,6 +235,17 @@ def test_a_leg_that_would_end_after_the_data_runs_the_battery_out():
     assert report.status == "battery_exhausted" and "1 -> 2 could not be flown" in report.message
     with pytest.raises(ap.DomainError, match="runs past the current data's times"):
         ap.plan_local_path([2500, 2500, 5], [4500, 4500, 5], strict, ap.Vehicle.paper(), start_time=2300.0)
+    # The same flown through a truth whose current is against the legs from the start (-1 m/s each
+    # way): the first leg takes about 2 400 s, the second one's path runs past the data.
+    w = np.zeros((2, 6, 6))
+    w[0], w[1] = -1.0, -1.5
+    truth = ap.GridCurrentField(x, x, w, w, [0.0, 3600.0], out_of_domain="error")
+    vehicle = ap.FleetVehicle()
+    vehicle.vehicle, vehicle.battery_time, vehicle.start, vehicle.target = ap.Vehicle.paper(), 3600.0, 0, 2
+    for report in (ap.MissionSupervisor(graph, strict, ap.Vehicle.paper(), 3600.0, 0, 2).run(truth),
+                   ap.FleetSupervisor(graph, strict, [vehicle]).run(truth).vehicles[0]):
+        assert report.status == "battery_exhausted" and "would end after the battery" in report.message
+        assert [leg.to_node for leg in report.legs] == [1, 2] and report.legs[1].actual_time == np.inf
 
 
 @pytest.mark.parametrize("name", ["WCOFS_subset.nc", "gridded_current.nc", "wa_RTOFS_global.nc"])
