@@ -265,7 +265,9 @@ double MissionSupervisor::leg_path_time(int from, int to) const {
     leg_path_compute_ += path.wall_time;
     const auto [e, d] = directed_edge(from, to);
     const double straight = edge_times_(e, d) / std::exp(member_mean_(e, d));
-    const double t = path.status == LocalPathStatus::Feasible && std::isfinite(path.travel_time) && path.travel_time > 0.0
+    // No path at all (it would end after the battery, plan_leg): no way home through this leg.
+    const double t = path.points.rows() < 2 ? std::numeric_limits<double>::infinity()
+                     : path.status == LocalPathStatus::Feasible && std::isfinite(path.travel_time) && path.travel_time > 0.0
                          ? path.travel_time
                          : straight;
     leg_path_times_.emplace(key, t);
