@@ -108,6 +108,17 @@ LegTimes::LegTimes(const std::vector<std::vector<Arc>>& out, const std::vector<i
             }
             std::replace(row, row + r_, kUnknown, kInf);  // no path
         }
+        const std::size_t n = position_.size();
+        if (n <= kDense) {
+            std::vector<double> by_node(n * n, kUnknown);
+            for (std::size_t v = 0; v < n; ++v) by_node[v * n + v] = 0.0;
+            for (std::size_t i = 0; i < r_; ++i)
+                for (std::size_t j = 0; j < r_; ++j)
+                    if (i != j)
+                        by_node[static_cast<std::size_t>(reachable[i]) * n + static_cast<std::size_t>(reachable[j])] = dense_[i * r_ + j];
+            dense_ = std::move(by_node);
+            by_node_ = true;
+        }
     }
     // One array for all tables, the nodes apart: the lookups are a binary search over a few
     // contiguous ints.

@@ -43,6 +43,7 @@ public:
     /// The leg's time: 0 for a == b, inf when there is no path. Without a dense table, kUnknown
     /// when b is neither near a nor joined to it by an edge (the caller searches).
     double time(int a, int b) const {
+        if (by_node_) return dense_[static_cast<std::size_t>(a) * position_.size() + static_cast<std::size_t>(b)];
         if (a == b) return 0.0;
         const int pa = position_[static_cast<std::size_t>(a)], pb = position_[static_cast<std::size_t>(b)];
         if (pa < 0 || pb < 0) return kUnknown;
@@ -78,7 +79,11 @@ private:
     std::vector<int> settled_nodes_;
     std::vector<std::size_t> first_;
     std::vector<std::vector<int>> near_;
-    std::vector<double> dense_;                ///< r x r by position, or empty
+    /// r x r by position, or n x n by node when the graph has at most kDense nodes (by_node_: the
+    /// local search reads legs millions of times, and the position indirection was a third of a
+    /// read), or empty. By node, a node that is not reachable has kUnknown legs but to itself.
+    std::vector<double> dense_;
+    bool by_node_ = false;
     std::vector<int> single_;                  ///< with dense_: the edge of a one-edge leg, else -1
 };
 

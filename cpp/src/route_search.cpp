@@ -21,6 +21,9 @@ constexpr double kSlack = 1e-12;
 /// move).
 constexpr std::size_t kFullScan = 120;
 constexpr std::size_t kNear = 16;
+/// Relocation tries a run next to the kRelocationNear nearest of its ends (half the gaps of
+/// kNear for the same routes on OPLib, seeds 0-1).
+constexpr std::size_t kRelocationNear = 8;
 /// Routes of this many stops insert a batch of nodes (one per gap) at a time.
 constexpr std::size_t kBatchStops = 256;
 /// Routes of this many stops take a pass's 2-opt reversals at once.
@@ -501,8 +504,15 @@ void RouteContext::improve(Walk& walk, int rounds, double detour_exponent, const
             if (active_marks_[static_cast<std::size_t>(v)] == act) return true;
         return false;
     };
+    // The operators are deterministic in the route (stops, cur) and, but for insertion, in the
+    // don't-look marks, which change only with the moves kept: one that found nothing finds
+    // nothing again until those change, and is not run again (each round ran every operator
+    // once more after the last change). A change takes a fresh id.
+    std::uint64_t ids = 0, route_id = 0, marks_id = 0;
+    auto changed = [&] { route_id = marks_id = ++ids; };
     auto try_stops = [&](const std::vector<int>& candidate) {
         if (expand(candidate, trial) && trial.time <= limit && better(trial, cur)) {
+            changed();
             std::swap(cur, trial);
             if (!everywhere)  // the ends of every new step become active
                 for (std::size_t p = 0; p + 1 < candidate.size(); ++p) {
@@ -519,7 +529,6 @@ void RouteContext::improve(Walk& walk, int rounds, double detour_exponent, const
         }
         return false;
     };
-    auto detour = [&](int a, int v, int b) { return leg(a, v) + leg(v, b) - leg(a, b); };
     const bool by_score = objective_ != RouteObjective::TimeFit;
     const bool fill = objective_ == RouteObjective::ScoreFill;  // equal-score moves that lengthen the route help
     const double tiny = 1e-12 * budget_;
@@ -528,12 +537,13 @@ void RouteContext::improve(Walk& walk, int rounds, double detour_exponent, const
     // second; for time_fit the longest detour that fits), until none fits. Small graphs try every
     // node at every position; large ones a node only next to the stops it is near. The detours
     // are kept between insertions: one changes only the detours at its own position.
-    bool first_insertion = true;
+    bool first_insertion = true, kept_out = false;  // kept_out: the last pass left the tabu nodes out
     std::vector<int> touched;
     auto insertion = [&] {
         bool any = false;
         const bool keep_out = first_insertion;  // the tabu nodes wait for the second pass
         first_insertion = false;
+        kept_out = keep_out && !tabu.empty();
         const int mark = next_mark(taken_marks_, taken_mark_);  // walk_score uses node_marks_
         auto mark_walk = [&] {
             for (int v : cur.nodes) taken_marks_[static_cast<std::size_t>(v)] = mark;
@@ -549,8 +559,9 @@ void RouteContext::improve(Walk& walk, int rounds, double detour_exponent, const
         const bool every = full_scan_ || (legs_->dense() && stops.size() * reachable_.size() <= kEveryGap);
         int seen = next_mark(scratch_marks_, scratch_mark_);
         touched.clear();
-        auto offer = [&](int v, std::size_t p) {
-            const double d = detour(stops[p], v, stops[p + 1]);
+        // ab: leg(stops[p], stops[p + 1]), read once per gap by the scans.
+        auto offer_at = [&](int v, std::size_t p, double ab) {
+            const double d = leg(stops[p], v) + leg(v, stops[p + 1]) - ab;
             const auto sv = static_cast<std::size_t>(v);
             if (scratch_marks_[sv] != seen) {
                 scratch_marks_[sv] = seen;
@@ -562,23 +573,27 @@ void RouteContext::improve(Walk& walk, int rounds, double detour_exponent, const
                 best_position_[sv] = p;
             }
         };
+        auto offer = [&](int v, std::size_t p) { offer_at(v, p, leg(stops[p], stops[p + 1])); };
         auto scan = [&](std::size_t p) {  // the gap between stops p and p + 1
             if (p + 1 >= stops.size() || (stops[p] == stops[p + 1] && stops.size() > 2)) return;
-            if (every) {
+            const int a = stops[p], b = stops[p + 1];
+            const double ab = leg(a, b);
+            // A detour is at least leg(a, v) - leg(a, b): nodes past the slack cannot fit (and
+            // the slack only shrinks while this insertion runs). near(a) is by leg(a, v), and
+            // on small graphs it holds every node a reaches.
+            const double reach = limit - cur.time + ab;
+            if (every && !full_scan_) {
                 for (int v : reachable_)
-                    if (wanted(v)) offer(v, p);
+                    if (wanted(v)) offer_at(v, p, ab);
                 return;
             }
-            // A detour is at least leg(a, v) - leg(a, b): nodes past the slack cannot fit (and
-            // the slack only shrinks while this insertion runs). near(a) is by leg(a, v).
-            const int a = stops[p], b = stops[p + 1];
-            const double reach = limit - cur.time + leg(a, b);
             for (int v : near(a)) {
                 if (leg(a, v) > reach) break;
-                if (wanted(v)) offer(v, p);
+                if (wanted(v)) offer_at(v, p, ab);
             }
+            if (full_scan_) return;
             for (int v : near(b))
-                if (wanted(v) && leg(a, v) <= reach) offer(v, p);
+                if (wanted(v) && leg(a, v) <= reach) offer_at(v, p, ab);
         };
         // A node's cheapest gap again, after the one it had was used by another node.
         auto rescan = [&](int v) {
@@ -820,15 +835,17 @@ void RouteContext::improve(Walk& walk, int rounds, double detour_exponent, const
                     const int a = stops[q], b = stops[q + 1];
                     const double ab = leg(a, b);
                     const double ahead = leg(a, first_stop) + inside + leg(last_stop, b) - ab;
-                    const double back = leg(a, last_stop) + inside_back + leg(first_stop, b) - ab;
                     if (ahead < best) best = ahead, at = q + 1, backwards = false;
-                    if (length > 1 && back < best) best = back, at = q + 1, backwards = true;
+                    if (length == 1) return;
+                    const double back = leg(a, last_stop) + inside_back + leg(first_stop, b) - ab;
+                    if (back < best) best = back, at = q + 1, backwards = true;
                 };
                 if (full_scan_) {
                     for (std::size_t q = 0; q + 1 < stops.size(); ++q) gap(q);
                 } else {
                     for (int end : {first_stop, last_stop})
-                        for (int c : near(end)) {
+                        for (std::size_t k = 0; k < std::min(kRelocationNear, near(end).size()); ++k) {
+                            const int c = near(end)[k];
                             const int q = stop_index_[static_cast<std::size_t>(c)];
                             if (q < 0) continue;
                             gap(static_cast<std::size_t>(q));
@@ -862,9 +879,11 @@ void RouteContext::improve(Walk& walk, int rounds, double detour_exponent, const
         if (worst == 0) return false;
         const std::vector<int> saved_stops = stops;
         const Walk saved = cur;
+        const std::uint64_t saved_id = route_id;
         std::vector<int> candidate = stops;
         candidate.erase(candidate.begin() + static_cast<std::ptrdiff_t>(worst));
         if (!expand(candidate, trial) || trial.time > limit) return false;
+        changed();
         std::swap(cur, trial);
         forget_stops();
         stops = candidate;
@@ -875,17 +894,34 @@ void RouteContext::improve(Walk& walk, int rounds, double detour_exponent, const
         forget_stops();
         stops = saved_stops;
         index_stops();
+        route_id = saved_id;  // the route as it was; the marks the refill set stay
         return false;
     };
 
+    constexpr std::uint64_t kNever = std::numeric_limits<std::uint64_t>::max();
+    std::uint64_t idle_insertion = kNever, idle_two_opt = kNever, idle_relocate = kNever, idle_exchange = kNever,
+                  idle_remove = kNever;
+    // Runs an operator unless it found nothing in this same state (id); remembers when it does.
+    auto run = [&](std::uint64_t& idle, const std::uint64_t& id, auto&& op) {
+        if (idle == id) return false;
+        const bool any = op();
+        if (!any && !expired()) idle = id;
+        return any;
+    };
+    auto insert_nodes = [&] {
+        if (idle_insertion == route_id) return false;
+        const bool any = insertion();
+        if (!any && !expired() && !kept_out) idle_insertion = route_id;
+        return any;
+    };
     for (int round = 0; rounds < 0 || round < rounds; ++round) {
         if (expired()) break;
-        bool improved = insertion();
-        improved = two_opt() || improved;
-        improved = relocate() || improved;
-        improved = exchange() || improved;
-        improved = insertion() || improved;
-        improved = remove_reinsert() || improved;
+        bool improved = insert_nodes();
+        improved = run(idle_two_opt, marks_id, two_opt) || improved;
+        improved = run(idle_relocate, marks_id, relocate) || improved;
+        improved = run(idle_exchange, marks_id, exchange) || improved;
+        improved = insert_nodes() || improved;
+        improved = run(idle_remove, route_id, remove_reinsert) || improved;
         if (!improved) break;
     }
     forget_stops();

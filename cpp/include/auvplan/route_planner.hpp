@@ -92,7 +92,7 @@ struct RoutePlannerOptions {
     /// Further iterated-local-search chains, sharing the kicks ("foa+ls"): each starts from the
     /// fastest route through a node drawn at random (by the seed), filled by insertion with a
     /// greed of its own (score / detour^g, g = 0, 0.5, 0.25, 1, 2 in turn).
-    int restarts = 9;
+    int restarts = 14;
     /// Workers that run the chains ("foa+ls"), each on a core of its own. The result for a seed
     /// does not depend on it unless the time limit cuts the search short.
     int threads = 1;
