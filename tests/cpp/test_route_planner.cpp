@@ -458,6 +458,51 @@ TEST(RoutePlanner, SparseGraphsBeyondTheDenseTableGiveValidRoutes) {
     }
 }
 
+TEST(RoutePlanner, ALargeGraphPlansAsItsReachablePartAlone) {
+    // 3 500 nodes are more than the leg table indexed by node holds: the nodes a round trip can
+    // reach are tabulated by their positions among the reachable ones instead. The graph of
+    // those nodes alone (the same order, so the same positions) is tabulated by node; the search
+    // sees the same legs either way, so it plans the same route.
+    RandomGraphOptions go;
+    go.n_nodes = 3500;
+    go.extent_x = go.extent_y = 90000.0;
+    go.seed = 8;
+    const OperatingGraph g = OperatingGraph::random(go);
+    RouteRequest r = request_for(g, 0, 0, 1.0);
+    const std::vector<double> from = g.shortest_times(0, g.edge_time_table(r.edge_times));
+    for (std::size_t reach : {60u, 300u}) {  // every node everywhere, and near lists
+        std::vector<double> sorted = from;
+        std::sort(sorted.begin(), sorted.end());
+        r.budget = 2.0 * sorted[reach];  // symmetric times: out and back to the reach-th nearest
+        std::vector<int> index(from.size(), -1), nodes;
+        for (std::size_t v = 0; v < from.size(); ++v)
+            if (2.0 * from[v] <= r.budget) index[v] = static_cast<int>(nodes.size()), nodes.push_back(static_cast<int>(v));
+        Eigen::MatrixX3d positions(static_cast<Eigen::Index>(nodes.size()), 3);
+        Eigen::VectorXd scores(static_cast<Eigen::Index>(nodes.size()));
+        for (std::size_t k = 0; k < nodes.size(); ++k) {
+            positions.row(static_cast<Eigen::Index>(k)) = g.positions().row(nodes[k]);
+            scores(static_cast<Eigen::Index>(k)) = g.scores()(nodes[k]);
+        }
+        std::vector<std::pair<int, int>> kept;
+        for (int e = 0; e < g.n_edges(); ++e) {
+            const int a = index[static_cast<std::size_t>(g.edges()(e, 0))], b = index[static_cast<std::size_t>(g.edges()(e, 1))];
+            if (a >= 0 && b >= 0) kept.push_back({a, b});
+        }
+        Eigen::MatrixX2i edges(static_cast<Eigen::Index>(kept.size()), 2);
+        for (std::size_t k = 0; k < kept.size(); ++k) edges.row(static_cast<Eigen::Index>(k)) << kept[k].first, kept[k].second;
+        const OperatingGraph part(positions, edges, scores);
+        RouteRequest rp = request_for(part, 0, 0, r.budget);
+
+        const Route route = plan_route(g, r, seeded(3)), alone = plan_route(part, rp, seeded(3));
+        expect_valid(g, r, route);
+        expect_valid(part, rp, alone);
+        std::vector<int> mapped;
+        for (int v : alone.nodes) mapped.push_back(nodes[static_cast<std::size_t>(v)]);
+        EXPECT_EQ(route.nodes, mapped) << nodes.size() << " reachable nodes";
+        EXPECT_GT(route.nodes.size(), 10u) << nodes.size() << " reachable nodes";  // not a trivial route
+    }
+}
+
 TEST(RoutePlanner, ThreadsDoNotChangeTheResult) {
     const OperatingGraph g = gen2_instance(250, 11);
     const RouteRequest r = request_for(g, 0, 0, 3000.0);
