@@ -21,8 +21,9 @@ constexpr double kSlack = 1e-12;
 /// move).
 constexpr std::size_t kFullScan = 120;
 constexpr std::size_t kNear = 16;
-/// Relocation tries a run next to the kRelocationNear nearest of its ends (half the gaps of
-/// kNear for the same routes on OPLib, seeds 0-1).
+/// Relocation tries a run next to the kRelocationNear nearest of its ends: half the gaps of
+/// kNear, 16 % less time, and as many OPLib instances (up to 400 nodes, seeds 0-4) at or above
+/// EA4OP's score; the time went to more chains.
 constexpr std::size_t kRelocationNear = 8;
 /// Routes of this many stops insert a batch of nodes (one per gap) at a time.
 constexpr std::size_t kBatchStops = 256;
