@@ -57,6 +57,9 @@ public:
     const std::vector<int>& near(int v) const { return near_[static_cast<std::size_t>(position_[static_cast<std::size_t>(v)])]; }
     /// Whether every leg is one read (see kDense).
     bool dense() const { return !dense_.empty(); }
+    /// The table by node (leg a -> b at a * n + b, n the graph's nodes), or null: the local
+    /// search's innermost loops read it directly.
+    const double* by_node() const { return by_node_ ? dense_.data() : nullptr; }
 
 private:
     struct Settled {

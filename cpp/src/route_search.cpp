@@ -101,6 +101,7 @@ RouteContext::RouteContext(const OperatingGraph& graph, const RouteRequest& requ
     full_scan_ = reachable_.size() <= kFullScan;
     // Small graphs: every leg is near (exact fastest paths between all nodes).
     legs_ = std::make_shared<const LegTimes>(*out_, reachable_, position_, full_scan_ ? reachable_.size() : kNear);
+    table_ = legs_->by_node();
     node_marks_.assign(static_cast<std::size_t>(n_), 0);
     scratch_marks_.assign(static_cast<std::size_t>(n_), 0);
     taken_marks_.assign(static_cast<std::size_t>(n_), 0);
@@ -814,6 +815,17 @@ void RouteContext::improve(Walk& walk, int rounds, double detour_exponent, const
         bool any = false;
         // Runs of two and three only where legs are one read (their sums cost the most).
         const std::size_t longest = legs_->dense() ? 3 : 1;
+        const double* table = table_;
+        const auto n = static_cast<std::size_t>(n_);
+        // Small graphs: every gap is tried, its leg read once per route (only then: on large ones
+        // a run tries a few gaps, and pricing all of them cost more than it saved).
+        std::vector<double> gap_leg;  // leg(stops[q], stops[q + 1])
+        auto price_gaps = [&] {
+            if (!full_scan_) return;
+            gap_leg.resize(stops.size() - 1);
+            for (std::size_t q = 0; q + 1 < stops.size(); ++q) gap_leg[q] = leg(stops[q], stops[q + 1]);
+        };
+        price_gaps();
         for (std::size_t length = 1; length <= longest; ++length)
             for (std::size_t p = 1; p + length < stops.size(); ++p) {
                 if (expired()) return any;
@@ -830,28 +842,50 @@ void RouteContext::improve(Walk& walk, int rounds, double detour_exponent, const
                 double best = saving - tiny;
                 std::size_t at = 0;  // the gap after stops[at - 1], in the current stops
                 bool backwards = false;
-                // Between stops q and q + 1, both outside the run.
-                auto gap = [&](std::size_t q) {
-                    if (q + 1 >= stops.size() || (q + 1 >= p && q <= last)) return;
-                    const int a = stops[q], b = stops[q + 1];
-                    const double ab = leg(a, b);
-                    const double ahead = leg(a, first_stop) + inside + leg(last_stop, b) - ab;
-                    if (ahead < best) best = ahead, at = q + 1, backwards = false;
-                    if (length == 1) return;
-                    const double back = leg(a, last_stop) + inside_back + leg(first_stop, b) - ab;
-                    if (back < best) best = back, at = q + 1, backwards = true;
-                };
-                if (full_scan_) {
-                    for (std::size_t q = 0; q + 1 < stops.size(); ++q) gap(q);
-                } else {
-                    for (int end : {first_stop, last_stop})
-                        for (std::size_t k = 0; k < std::min(kRelocationNear, near(end).size()); ++k) {
-                            const int c = near(end)[k];
-                            const int q = stop_index_[static_cast<std::size_t>(c)];
-                            if (q < 0) continue;
-                            gap(static_cast<std::size_t>(q));
-                            if (q > 0) gap(static_cast<std::size_t>(q) - 1);
+                if (full_scan_ && table != nullptr) {
+                    // Every gap outside the run, the legs read from the table directly (a third of
+                    // the local search's time on small graphs went here).
+                    const double* into_first = table + first_stop;  // leg(a, first_stop) at a * n
+                    const double* from_last = table + static_cast<std::size_t>(last_stop) * n;
+                    const double* into_last = table + last_stop;
+                    const double* from_first = table + static_cast<std::size_t>(first_stop) * n;
+                    auto gaps = [&](std::size_t from, std::size_t to) {  // gaps from .. to - 1
+                        for (std::size_t q = from; q < to; ++q) {
+                            const auto a = static_cast<std::size_t>(stops[q]) * n;
+                            const auto b = static_cast<std::size_t>(stops[q + 1]);
+                            const double ahead = into_first[a] + inside + from_last[b] - gap_leg[q];
+                            if (ahead < best) best = ahead, at = q + 1, backwards = false;
+                            if (length == 1) continue;
+                            const double back = into_last[a] + inside_back + from_first[b] - gap_leg[q];
+                            if (back < best) best = back, at = q + 1, backwards = true;
                         }
+                    };
+                    gaps(0, p - 1);
+                    gaps(last + 1, stops.size() - 1);
+                } else {
+                    // Between stops q and q + 1, both outside the run.
+                    auto gap = [&](std::size_t q) {
+                        if (q + 1 >= stops.size() || (q + 1 >= p && q <= last)) return;
+                        const int a = stops[q], b = stops[q + 1];
+                        const double ab = leg(a, b);
+                        const double ahead = leg(a, first_stop) + inside + leg(last_stop, b) - ab;
+                        if (ahead < best) best = ahead, at = q + 1, backwards = false;
+                        if (length == 1) return;
+                        const double back = leg(a, last_stop) + inside_back + leg(first_stop, b) - ab;
+                        if (back < best) best = back, at = q + 1, backwards = true;
+                    };
+                    if (full_scan_) {
+                        for (std::size_t q = 0; q + 1 < stops.size(); ++q) gap(q);
+                    } else {
+                        for (int end : {first_stop, last_stop})
+                            for (std::size_t k = 0; k < std::min(kRelocationNear, near(end).size()); ++k) {
+                                const int c = near(end)[k];
+                                const int q = stop_index_[static_cast<std::size_t>(c)];
+                                if (q < 0) continue;
+                                gap(static_cast<std::size_t>(q));
+                                if (q > 0) gap(static_cast<std::size_t>(q) - 1);
+                            }
+                    }
                 }
                 if (at == 0) continue;
                 std::vector<int> run(stops.begin() + static_cast<std::ptrdiff_t>(p),
@@ -861,7 +895,10 @@ void RouteContext::improve(Walk& walk, int rounds, double detour_exponent, const
                 moved.erase(moved.begin() + static_cast<std::ptrdiff_t>(p), moved.begin() + static_cast<std::ptrdiff_t>(last) + 1);
                 const std::size_t where = at > last ? at - length : at;
                 moved.insert(moved.begin() + static_cast<std::ptrdiff_t>(where), run.begin(), run.end());
-                if (try_stops(moved)) any = true;
+                if (try_stops(moved)) {
+                    any = true;
+                    price_gaps();
+                }
             }
         return any;
     };

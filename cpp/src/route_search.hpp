@@ -144,6 +144,7 @@ private:
     /// A leg's time (inf when there is no path) and its path, by LegTimes' rule; legs it leaves
     /// to the caller are searched here and kept.
     double leg(int a, int b) const {
+        if (table_ != nullptr) return table_[static_cast<std::size_t>(a) * static_cast<std::size_t>(n_) + static_cast<std::size_t>(b)];
         const double t = legs_->time(a, b);
         return t != LegTimes::kUnknown ? t : searched_leg(a, b).time;
     }
@@ -173,6 +174,9 @@ private:
     // Shared by the copies of a context (one per planning thread): immutable.
     std::shared_ptr<const Adjacency> out_, in_;
     std::shared_ptr<const LegTimes> legs_;
+    /// legs_'s table by node, or null: leg() is then one read (the local search reads legs
+    /// millions of times).
+    const double* table_ = nullptr;
     int n_edges_;
     std::vector<double> from_start_, to_target_;
     std::vector<int> reachable_;
