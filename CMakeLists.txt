@@ -71,6 +71,7 @@ add_library(auvplan
   cpp/src/route_planner.cpp
   cpp/src/route_search.cpp
   cpp/src/solvers.cpp
+  cpp/src/student_t.cpp
   cpp/src/test_functions.cpp
   cpp/src/vehicle.cpp
   cpp/src/zermelo.cpp

@@ -147,7 +147,7 @@ def main() -> None:
                   f"Truth: the scenario's vortices; forecast: centres moved by {error:g} of their radius, radii and "
                   f"circulations changed by {100 * error:g} % (normal, seeded). Every policy flies the same {n} missions; "
                   "battery use over the completed missions; not started: no route fits the battery with the policy's "
-                  f"margins; the robust policy reads 32 forecast members (`Scenario.forecast_ensemble`: the forecast perturbed again by the same error model). {time.perf_counter() - t0:.0f} s on {args.workers} workers.", "",
+                  f"margins; the robust policy reads {ap.Scenario().forecast_members} forecast members (`Scenario.forecast_ensemble`: the forecast perturbed again by the same error model). {time.perf_counter() - t0:.0f} s on {args.workers} workers.", "",
                   "| policy | completed | battery exhausted | not started | mean battery use |", "|---|---|---|---|---|"]
         for label, (st, u) in study.items():
             lines.append(f"| {label} | {st['completed']}/{n} | {st['battery_exhausted']}/{n} | "

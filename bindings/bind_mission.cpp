@@ -47,6 +47,9 @@ void bind_mission(py::module_& m) {
         .def_readwrite("unresolved_sd", &MissionOptions::unresolved_sd,
                        "robust policy with forecast members: standard deviation of a leg's log time error the "
                        "members do not resolve, independent from leg to leg (default 0.01)")
+        .def_readwrite("unresolved_seconds", &MissionOptions::unresolved_seconds,
+                       "robust policy: standard deviation (s) of a part of each leg's time error not in proportion to "
+                       "its time (the local path's shape at its ends), independent from leg to leg (default 2)")
         .def_readwrite("robust_sigmas", &MissionOptions::robust_sigmas,
                        "robust policy: the way home (the next leg, then the most robust path to the target) must fit "
                        "the remaining time at this many standard deviations of its predicted log time above the mean "

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "auvplan/detail/check.hpp"
+#include "auvplan/detail/student_t.hpp"
 #include "auvplan/error.hpp"
 
 namespace auvplan {
@@ -52,6 +53,8 @@ void MissionOptions::validate() const {
     detail::require_finite("leg_error_sd", leg_error_sd);
     detail::require_non_negative("unresolved_sd", unresolved_sd);
     detail::require_finite("unresolved_sd", unresolved_sd);
+    detail::require_non_negative("unresolved_seconds", unresolved_seconds);
+    detail::require_finite("unresolved_seconds", unresolved_seconds);
     detail::require_non_negative("robust_sigmas", robust_sigmas);
     detail::require_finite("robust_sigmas", robust_sigmas);
     detail::require_non_negative("robust_slack", robust_slack);
@@ -249,6 +252,10 @@ void MissionSupervisor::read_members(const std::vector<const CurrentField*>& mem
             for (Eigen::MatrixX2d& r : member_log_ratios_) r(e, d) -= member_mean_(e, d);
         }
     edge_times_ = (edge_times_.array() * member_mean_.array().exp()).matrix();
+    // The members' spread is itself estimated from a few members: the way home's quantile is the
+    // predictive one (Student's t), robust_sigmas its normal-theory confidence.
+    if (options_.robust_sigmas > 0.0)
+        member_widening_ = detail::predictive_widening(options_.robust_sigmas, static_cast<int>(members.size()));
 }
 
 double MissionSupervisor::leg_path_time(int from, int to) const {
@@ -265,31 +272,40 @@ double MissionSupervisor::leg_path_time(int from, int to) const {
     leg_path_compute_ += path.wall_time;
     const auto [e, d] = directed_edge(from, to);
     const double straight = edge_times_(e, d) / std::exp(member_mean_(e, d));
-    // No path at all (it would end after the battery, plan_leg): no way home through this leg.
+    // No path at all (it would end after the battery, plan_leg): no way home through this leg. A
+    // path that breaks a limit is still the one flown (short legs: often twice the straight
+    // leg's length), so its time counts, not the straight leg's.
     const double t = path.points.rows() < 2 ? std::numeric_limits<double>::infinity()
-                     : path.status == LocalPathStatus::Feasible && std::isfinite(path.travel_time) && path.travel_time > 0.0
-                         ? path.travel_time
-                         : straight;
+                     : flown_path_time(path) > 0.0 ? flown_path_time(path)
+                                                   : straight;
     leg_path_times_.emplace(key, t);
     return t;
 }
 
+double MissionSupervisor::flown_path_time(const LocalPath& path) {
+    const bool flown = path.status == LocalPathStatus::Feasible || path.status == LocalPathStatus::LimitsViolated;
+    return flown && std::isfinite(path.travel_time) && path.travel_time > 0.0 ? path.travel_time : 0.0;
+}
+
 double MissionSupervisor::leg_error_variance(int from, int to) const {
-    if (member_log_ratios_.empty()) return options_.leg_error_sd * options_.leg_error_sd;
+    const double t = raw_leg_time(from, to);
+    const double seconds = t > 0.0 ? std::pow(options_.unresolved_seconds / t, 2) : 0.0;
+    if (member_log_ratios_.empty()) return options_.leg_error_sd * options_.leg_error_sd + seconds;
     const auto [e, d] = directed_edge(from, to);
     double sum2 = 0.0;
     for (const Eigen::MatrixX2d& r : member_log_ratios_) sum2 += r(e, d) * r(e, d);
     const double members = sum2 / static_cast<double>(member_log_ratios_.size() - 1);
-    return members + options_.unresolved_sd * options_.unresolved_sd;  // inf when a member cannot fly it
+    return members + options_.unresolved_sd * options_.unresolved_sd + seconds;  // inf when a member cannot fly it
 }
 
-double MissionSupervisor::path_quantile(const std::vector<int>& nodes, double sigmas) const {
+double MissionSupervisor::path_quantile(const std::vector<int>& nodes) const {
     // log(flown / planned) = bias + the members' error + the unresolved error. The members' error
     // of a path is each member's time of the whole path against their mean (so a member slow on one
     // leg and fast on the next is not counted twice, and one slow on every leg is); the
     // unresolved part (or, without members, the whole error) is independent from leg to leg. All
     // of it is then conditioned on the flown legs' errors (conditioning()), the variance never
-    // below kFloor of what it was before.
+    // below kFloor of what it was before. The members' variance is widened by the Student-t
+    // factor (read_members): what a few members' scatter leaves unknown, no leg flown tells.
     constexpr double kFloor = 0.25;
     const std::size_t legs = nodes.size() < 2 ? 0 : nodes.size() - 1;
     if (legs == 0) return 0.0;
@@ -303,7 +319,7 @@ double MissionSupervisor::path_quantile(const std::vector<int>& nodes, double si
         dirs[k] = {e, d};
         times[k] = leg_path_time(nodes[k], nodes[k + 1]) * std::exp(member_mean_(e, d));
         mean_time += times[k];
-        independent += times[k] * times[k] * unresolved2;
+        independent += times[k] * times[k] * unresolved2 + options_.unresolved_seconds * options_.unresolved_seconds;
     }
     if (!std::isfinite(mean_time)) return std::numeric_limits<double>::infinity();
     const auto n = static_cast<Eigen::Index>(member_log_ratios_.size());
@@ -320,14 +336,16 @@ double MissionSupervisor::path_quantile(const std::vector<int>& nodes, double si
     const double member_variance = n > 1 ? logs.squaredNorm() / static_cast<double>(n - 1) : 0.0;
     const Conditioning& c = conditioning();
     const double b2 = options_.bias_prior_sd * options_.bias_prior_sd;
-    double mean = member_mean, variance = c.spread * (member_variance + independent / (mean_time * mean_time)) + b2;
+    const double widening2 = member_widening_ * member_widening_;
+    double mean = member_mean,
+           variance = c.spread * (widening2 * member_variance + independent / (mean_time * mean_time)) + b2;
     if (c.legs > 0) {
         Eigen::VectorXd covariance = Eigen::VectorXd::Constant(static_cast<Eigen::Index>(c.legs), b2);
         if (n > 1) covariance += c.spread * (c.members.transpose() * logs) / static_cast<double>(n - 1);
         mean += covariance.dot(c.weights);
         variance = std::max(variance - covariance.dot(c.covariance.solve(covariance)), kFloor * variance);
     }
-    return mean_time * std::exp(mean + sigmas * std::sqrt(variance));
+    return mean_time * std::exp(mean + options_.robust_sigmas * std::sqrt(variance));
 }
 
 bool MissionSupervisor::way_home_fits(int from, int next, double time_left) const {
@@ -368,7 +386,7 @@ double MissionSupervisor::way_home_time(int from, int next, const std::vector<in
     } else {
         path.push_back(next);
     }
-    return path_quantile(path, z);
+    return path_quantile(path);
 }
 
 const MissionSupervisor::Conditioning& MissionSupervisor::conditioning() const {
@@ -377,7 +395,7 @@ const MissionSupervisor::Conditioning& MissionSupervisor::conditioning() const {
     // members' error with the members' covariance, the unresolved part independent), the flown
     // legs' errors predict the rest: a leg near those that came in slow is likely slow too, as
     // far as the members say the two go together. The members' covariance is shrunk towards its
-    // diagonal (kRidge): 32 members' chance correlations between legs would otherwise make the
+    // diagonal (kRidge): a few dozen members' chance correlations between legs would otherwise make the
     // prediction over-confident (measured on 140 missions: the truth's error in units of the
     // conditioned sd has sd 1.0, and the sd falls by a quarter). The flown leg's unresolved part
     // counts twice: its own, and its local path against the straight leg the members timed.
@@ -420,6 +438,7 @@ const MissionSupervisor::Conditioning& MissionSupervisor::conditioning() const {
     const double unresolved = n > 0 ? 4.0 * options_.unresolved_sd * options_.unresolved_sd
                                     : options_.leg_error_sd * options_.leg_error_sd;
     covariance.diagonal().array() += c.spread * unresolved + 1e-12;
+    for (Eigen::Index i = 0; i < k; ++i) covariance(i, i) += c.spread * flown_errors_[static_cast<std::size_t>(i)].seconds;
     c.covariance.compute(covariance);
     Eigen::VectorXd errors(k);
     for (Eigen::Index i = 0; i < k; ++i) errors(i) = flown_errors_[static_cast<std::size_t>(i)].error;
@@ -516,9 +535,7 @@ const LocalPath& MissionSupervisor::plan_next_leg() {
     o.settings.set_seed(o.settings.foa.seed + report_.legs.size());  // each leg its own stream, reproducibly
     next_path_ = plan_leg(from, to, o);
     report_.path_compute_time += next_path_.wall_time;
-    if (next_path_.status == LocalPathStatus::Feasible && std::isfinite(next_path_.travel_time) &&
-        next_path_.travel_time > 0.0)
-        leg_path_times_[{from, to}] = next_path_.travel_time;
+    if (flown_path_time(next_path_) > 0.0) leg_path_times_[{from, to}] = next_path_.travel_time;
     has_path_ = true;
     return next_path_;
 }
@@ -578,6 +595,7 @@ void MissionSupervisor::report_leg(double measured_time) {
         if (planned_time > 0.0 && measured_time > 0.0 && std::isfinite(planned_time) && std::isfinite(variance)) {
             FlownError f;
             f.variance = variance;
+            f.seconds = std::pow(options_.unresolved_seconds / planned_time, 2);
             f.error = std::log(measured_time / planned_time) - mean;
             f.members.resize(static_cast<Eigen::Index>(member_log_ratios_.size()));
             for (std::size_t m = 0; m < member_log_ratios_.size(); ++m)

@@ -582,6 +582,7 @@ class MissionOptions:
     bias_prior_sd: float
     leg_error_sd: float
     unresolved_sd: float
+    unresolved_seconds: float
     robust_sigmas: float
     robust_slack: float
     charge_compute_time: bool

@@ -73,7 +73,9 @@ def _progress(iterable, total: int, show: bool):
 
 
 def fly(missions: int, seed: int, progress: bool = True, **options: Any) -> List[tuple]:
-    """(scenario, report) of each mission."""
+    """(scenario, report) of each mission; the paper's policy unless `options` name another (the
+    paper's experiment, not the library's default policy)."""
+    options.setdefault("policy", "paper")
     out = []
     for k in _progress(range(missions), missions, progress):
         scenario = Scenario.paper(seed + k)

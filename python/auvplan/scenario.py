@@ -49,7 +49,8 @@ def _toml_value(value: Any) -> str:
 _MISSION_DEFAULTS = _core.MissionOptions()
 #: The scenario keys that set MissionOptions fields of the same name.
 POLICY_SETTINGS = ("reserve", "early_gain", "forecast_margin", "learn_forecast_error", "bias_prior_sd",
-                   "leg_error_sd", "unresolved_sd", "robust_sigmas", "robust_slack", "reroute_tolerance")
+                   "leg_error_sd", "unresolved_sd", "unresolved_seconds", "robust_sigmas", "robust_slack",
+                   "reroute_tolerance")
 
 
 @dataclasses.dataclass
@@ -80,15 +81,17 @@ class Scenario:
     #: auvplan.currents.perturbed. It needs a regular grid (currents_resolution > 0).
     forecast_correlation_length: float = 10000.0
     forecast_displacement: float = 0.0
-    policy: str = "paper"
+    #: The re-routing policy (docs/mission.md): "robust" (default), "reserve", or "paper" (the
+    #: paper's rule, which auvplan reproduce flies).
+    policy: str = "robust"
     #: Robust policy: the forecast members it reads (forecast_ensemble: with forecast_error > 0 the
     #: forecast perturbed again by the same error model, seeded); 0, or forecast_error 0: none, and
     #: leg_error_sd stands for the forecast's error.
-    forecast_members: int = 32
+    forecast_members: int = 64
     #: The supervisor's policy settings (MissionOptions; docs/mission.md): reserve policy reserve,
     #: early_gain, forecast_margin, learn_forecast_error; robust policy bias_prior_sd, leg_error_sd,
-    #: unresolved_sd, robust_sigmas, robust_slack; paper policy reroute_tolerance. run_mission's
-    #: options override them.
+    #: unresolved_sd, unresolved_seconds, robust_sigmas, robust_slack; paper policy
+    #: reroute_tolerance. run_mission's options override them.
     reserve: float = _MISSION_DEFAULTS.reserve
     early_gain: float = _MISSION_DEFAULTS.early_gain
     forecast_margin: float = _MISSION_DEFAULTS.forecast_margin
@@ -96,6 +99,7 @@ class Scenario:
     bias_prior_sd: float = _MISSION_DEFAULTS.bias_prior_sd
     leg_error_sd: float = _MISSION_DEFAULTS.leg_error_sd
     unresolved_sd: float = _MISSION_DEFAULTS.unresolved_sd
+    unresolved_seconds: float = _MISSION_DEFAULTS.unresolved_seconds
     robust_sigmas: float = _MISSION_DEFAULTS.robust_sigmas
     robust_slack: float = _MISSION_DEFAULTS.robust_slack
     reroute_tolerance: float = _MISSION_DEFAULTS.reroute_tolerance
@@ -638,9 +642,10 @@ def run_mission(scenario: Scenario, seed: int = 0, **options: Any) -> _core.Miss
     """Fly the scenario's mission: plan in the forecast field, fly through the truth.
 
     seed: the planners' seed (and the forecast error's). options: policy ("paper" | "reserve" |
-    "robust"), reserve, early_gain, forecast_margin, learn_forecast_error (reserve), bias_prior_sd,
-    leg_error_sd, unresolved_sd, robust_sigmas, robust_slack, forecast_members (robust: the
-    members of forecast_ensemble it reads), reroute_tolerance (paper),
+    "robust"; default the scenario's, robust), reserve, early_gain, forecast_margin,
+    learn_forecast_error (reserve), bias_prior_sd, leg_error_sd, unresolved_sd, unresolved_seconds,
+    robust_sigmas, robust_slack, forecast_members (robust: the members of forecast_ensemble it
+    reads), reroute_tolerance (paper),
     charge_compute_time, and the planners' options prefixed route_ or path_
     (route_objective "score_fill" (default) | "score" | "time_fit", route_solver, route_kicks,
     path_solver, path_iterations, ...). The scenario's [planners] table sets these options too;

@@ -1,7 +1,7 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-set(AUVPLAN_CPP_TESTS bspline current curvilinear_current error fleet_mission fleet_planner graph kinematics local_planner mission obstacles optimizers path_problem reference_planner route_planner threads units vehicle)
+set(AUVPLAN_CPP_TESTS bspline current curvilinear_current error fleet_mission fleet_planner graph kinematics local_planner mission obstacles optimizers path_problem reference_planner route_planner student_t threads units vehicle)
 foreach(name IN LISTS AUVPLAN_CPP_TESTS)
   add_executable(test_${name} test_${name}.cpp)
   target_link_libraries(test_${name} PRIVATE auvplan::auvplan GTest::gtest GTest::gtest_main)

@@ -31,6 +31,8 @@ OperatingGraph area() {
 std::vector<FleetVehicle> fleet() {
     FleetVehicle a, b;
     a.vehicle = b.vehicle = Vehicle::unconstrained(2.0);
+    // The paper's rule: still water is forecast exactly, and the times above leave no margin.
+    a.options.policy = b.options.policy = ReroutePolicy::Paper;
     a.battery_time = 900.0;
     a.start = 1;
     a.target = 2;

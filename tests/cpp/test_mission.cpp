@@ -23,6 +23,7 @@ struct Scenario {
 
 MissionOptions quick() {
     MissionOptions o;
+    o.policy = ReroutePolicy::Paper;  // the paper's rule (the robust policy's tests set theirs)
     o.path.settings.foa.iterations = 15;  // fast legs: these tests are about the supervisor
     o.path.polish_evaluations = 100;
     return o;
@@ -478,6 +479,29 @@ TEST(MissionByHand, RobustPolicyJudgesTheWayHomeByTheForecastMembers) {
     // Other policies do not read members.
     MissionSupervisor paper(d.graph, d.still, d.vehicle, 2200.0, 0, 2, by_hand(ReroutePolicy::Paper), {&east, &west});
     EXPECT_EQ(paper.n_forecast_members(), 0);
+}
+
+TEST(MissionByHand, RobustPolicyWidensAFewMembersSpreadToTheirPredictiveQuantile) {
+    // Members in uniform currents of +0.1 and -0.1 m/s along the only way, 0-1-2 (2 000 s in
+    // still water): their log ratios -log(1.1) and -log(0.9), mean 0.005; from 4 members sd
+    // 0.1159 (n - 1). The normal quantile at 3 sigmas (bias prior 0.02, unresolved 0.01 per leg)
+    // would be 2 000 exp(0.005 + 3 x 0.1178) = 2 862 s; the predictive one widens the members' sd
+    // 3.44 times (Student's t, 3 degrees of freedom): 2 000 exp(0.005 + 3 x 0.3987) = 6 645 s.
+    // With 4 000 s of battery, 4 members do not set out; 64 members of the same spread (sd 0.1011,
+    // widened 1.05 times: 2 781 s) do.
+    const Diamond d;
+    const UniformCurrentField east{0.1, 0.0}, west{-0.1, 0.0};
+    std::vector<const CurrentField*> four, many;
+    for (int k = 0; k < 4; ++k) four.push_back(k % 2 == 0 ? &east : &west);
+    for (int k = 0; k < 64; ++k) many.push_back(k % 2 == 0 ? &east : &west);
+    MissionOptions o = by_hand(ReroutePolicy::Robust);
+    MissionSupervisor few(d.graph, d.still, d.vehicle, 4000.0, 0, 2, o, four);
+    EXPECT_EQ(few.report().status, MissionStatus::InfeasibleStart);
+    MissionSupervisor wide(d.graph, d.still, d.vehicle, 6700.0, 0, 2, o, four);
+    EXPECT_FALSE(wide.done()) << wide.report().message;
+    MissionSupervisor enough(d.graph, d.still, d.vehicle, 4000.0, 0, 2, o, many);
+    EXPECT_FALSE(enough.done()) << enough.report().message;
+    EXPECT_EQ(enough.n_forecast_members(), 64);
 }
 
 TEST(MissionByHand, RobustPolicyRefusesToStartWithoutAWayHome) {

@@ -197,7 +197,7 @@ def test_fifty_kills_at_random_moments_lose_nothing_and_record_nothing_twice(tmp
     import time
 
     toml = tmp_path / "k.toml"
-    toml.write_text("[scenario]\nn_nodes = 12\nseed = 5\n")
+    toml.write_text("[scenario]\nn_nodes = 12\nseed = 5\npolicy = \"paper\"\n")  # quick missions: kills land mid-batch
     n = 200
     reference = batch(ap.Scenario.load(toml), n, tmp_path / "ref", workers=2, progress=False)["missions"]
     out, rng = tmp_path / "b", random.Random(13)

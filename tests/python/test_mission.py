@@ -5,6 +5,7 @@ import auvplan as ap
 
 def quick_options():
     o = ap.MissionOptions()
+    o.policy = "paper"  # the paper's rule (the default is robust; its tests set it)
     o.path.settings.foa.iterations = 15
     o.path.polish_evaluations = 100
     return o

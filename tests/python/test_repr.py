@@ -21,7 +21,7 @@ def test_every_public_class_has_a_repr_of_its_own(cls):
 
 def test_options_print_every_setting():
     text = repr(ap.MissionOptions())
-    assert text.startswith("MissionOptions(") and "policy='paper'" in text and "robust_sigmas=3" in text
+    assert text.startswith("MissionOptions(") and "policy='robust'" in text and "robust_sigmas=3" in text and "unresolved_seconds=2" in text
     assert "kicks=5000" in repr(ap.RoutePlannerOptions()) and "threads=1" in repr(ap.RoutePlannerOptions())
     for cls in (ap.LocalPathOptions, ap.LocalPathProblemOptions, ap.MapBounds, ap.PathCostOptions,
                 ap.ReferencePlannerOptions):
@@ -31,7 +31,7 @@ def test_options_print_every_setting():
 def test_mission_objects_print_their_identifying_values():
     report = ap.run_mission(ap.Scenario.paper(0))
     text = repr(report)
-    assert text.startswith("MissionReport(status='completed', policy='paper', visited=")
+    assert text.startswith("MissionReport(status='completed', policy='robust', visited=")
     assert f"remaining_time={report.remaining_time:.6g}" in text
     leg = repr(report.legs[0])
     assert leg.startswith(f"LegRecord(from_node={report.legs[0].from_node}, to_node={report.legs[0].to_node}")

@@ -69,12 +69,13 @@ def test_forecast_error_and_reserve_policy():
 
 
 def test_mission_route_objective_and_margins():
-    # A mission's routes fill the battery by default (score_fill); score is selectable.
+    # A mission's routes fill the battery by default (score_fill); score is selectable. Compared
+    # under the paper's policy, which spends no margin on an exact forecast.
     assert ap.MissionOptions().route.objective == "score_fill"
     assert ap.MissionOptions().reserve == 300.0 and ap.MissionOptions().forecast_margin == 0.03
     s = ap.Scenario.paper(3)
-    filled = ap.run_mission(s, seed=3, **QUICK)
-    plain = ap.run_mission(s, seed=3, route_objective="score", **QUICK)
+    filled = ap.run_mission(s, seed=3, policy="paper", **QUICK)
+    plain = ap.run_mission(s, seed=3, policy="paper", route_objective="score", **QUICK)
     assert len(set(filled.visited)) >= len(set(plain.visited)) - 1
     assert filled.route_time >= plain.route_time - 1.0
     s.policy = "reserve"
@@ -107,8 +108,12 @@ def test_policy_settings_are_scenario_keys(tmp_path):
     assert ap.Scenario.load(path) == s
     defaults = ap.MissionOptions()
     for name in ("reserve", "early_gain", "forecast_margin", "learn_forecast_error", "bias_prior_sd", "leg_error_sd",
-                 "unresolved_sd", "robust_sigmas", "robust_slack", "reroute_tolerance"):
+                 "unresolved_sd", "unresolved_seconds", "robust_sigmas", "robust_slack", "reroute_tolerance"):
         assert getattr(ap.Scenario(), name) == getattr(defaults, name), name
+    # The robust policy is the default, in the scenario and in C++'s MissionOptions.
+    assert ap.Scenario().policy == "robust" and defaults.policy == "robust"
+    with pytest.raises(ValueError, match="unresolved_seconds"):
+        ap.Scenario.from_toml("[scenario]\nunresolved_seconds = -2\n")
     with pytest.raises(ValueError, match="robust_sigmas"):
         ap.Scenario.from_toml("[scenario]\nrobust_sigmas = -1.0\n")
     with pytest.raises(ValueError, match="leg_error_sd"):
@@ -129,7 +134,7 @@ def test_forecast_ensemble_scatters_about_the_forecast():
     assert s.forecast_ensemble(4) == []  # forecast_error 0: the forecast is the truth
     s.forecast_error = 0.2
     members = s.forecast_ensemble(4, members=3)
-    assert len(members) == 3 and len(s.forecast_ensemble(4)) == s.forecast_members == 32
+    assert len(members) == 3 and len(s.forecast_ensemble(4)) == s.forecast_members == 64
     graph, vehicle = s.graph(), s.vehicle()
     forecast = ap.expected_edge_times(graph, vehicle, field=s.forecast_field(4))
     truth = ap.expected_edge_times(graph, vehicle, field=s.truth_field())

@@ -44,7 +44,7 @@ struct MissionOptions {
     LocalPathOptions path;
     /// How the expected leg times t_ij are computed (physical: straight legs through the field).
     CostModel edge_cost_model = CostModel::Physical;
-    ReroutePolicy policy = ReroutePolicy::Paper;
+    ReroutePolicy policy = ReroutePolicy::Robust;
     /// Reserve policy: seconds kept back from every plan's budget.
     double reserve = 300.0;
     /// Reserve policy: re-plan when legs came in early by at least this many seconds in total.
@@ -67,6 +67,11 @@ struct MissionOptions {
     double bias_prior_sd = 0.02;
     double leg_error_sd = 0.06;
     double unresolved_sd = 0.01;
+    /// Robust policy: a part of each leg's error in seconds, not in proportion to its time (the
+    /// local path's shape at its ends, which the straight legs the members time do not have): on
+    /// a leg of a minute or two it is most of the error. Independent per leg, with or without
+    /// members.
+    double unresolved_seconds = 2.0;
     /// Robust policy: the way home (the next leg, then the most robust path to the target) must
     /// fit the remaining time at this many standard deviations of its predicted log time above its
     /// mean.
@@ -114,7 +119,7 @@ std::string to_string(MissionStatus status);
 struct MissionReport {
     MissionStatus status = MissionStatus::InfeasibleStart;
     std::string message;
-    ReroutePolicy policy = ReroutePolicy::Paper;
+    ReroutePolicy policy = ReroutePolicy::Robust;
     std::vector<LegRecord> legs;
     std::vector<RerouteRecord> reroutes;
     std::vector<int> visited;       ///< nodes in the order reached, start first
@@ -232,9 +237,11 @@ private:
     /// Robust policy: a leg's error variance before the learnt spread (the members' variance plus
     /// the unresolved part, or leg_error_sd^2 without members), inf where a member cannot fly it.
     double leg_error_variance(int from, int to) const;
-    /// Robust policy: the time of the path `nodes` at `sigmas` standard deviations of its
+    /// Robust policy: the time of the path `nodes` at robust_sigmas standard deviations of its
     /// predicted log time above its mean, each leg at its local path's time in the planning field.
-    double path_quantile(const std::vector<int>& nodes, double sigmas) const;
+    double path_quantile(const std::vector<int>& nodes) const;
+    /// A planned local path's time as it would be flown (feasible or breaking a limit), else 0.
+    static double flown_path_time(const LocalPath& path);
     /// The local path of the leg from -> to in the planning field; a path past the data's times
     /// (DataTimesError) is an unreachable one with an infinite time.
     LocalPath plan_leg(int from, int to, const LocalPathOptions& options) const;
@@ -269,8 +276,11 @@ private:
     /// looked at, and their compute time.
     std::vector<Eigen::MatrixX2d> member_log_ratios_;
     Eigen::MatrixX2d member_mean_;
+    /// Robust policy: the predictive (Student-t) widening of the members' sd at robust_sigmas.
+    double member_widening_ = 1.0;
     struct FlownError {
         double variance = 0.0;    ///< the leg's error variance before the learnt spread
+        double seconds = 0.0;     ///< its unresolved_seconds part, (unresolved_seconds / planned)^2
         double error = 0.0;       ///< log(flown / planned) less the members' mean
         Eigen::VectorXd members;  ///< each member's (centred) log ratio on the leg
     };
