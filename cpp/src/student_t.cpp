@@ -11,8 +11,9 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-// P(0 <= T <= t) for t >= 0: Simpson's rule on the density, whose tails beyond a few hundred
-// scale units hold less than 1e-12 of the mass for the degrees of freedom used here.
+// P(0 <= T <= t) for t >= 0: Simpson's rule on the density over [0, t]. Accurate to about 1e-9
+// in the quantile for the degrees of freedom and probabilities tested (1-200, against scipy);
+// coarser for 1 degree of freedom far in the tail, where t is in the hundreds.
 double t_central_mass(double t, double dof) {
     constexpr int kIntervals = 2000;  // even
     const double log_norm = std::lgamma(0.5 * (dof + 1.0)) - std::lgamma(0.5 * dof) - 0.5 * std::log(dof * kPi);
