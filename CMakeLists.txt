@@ -69,6 +69,7 @@ add_library(auvplan
   cpp/src/polygon_index.cpp
   cpp/src/reference_planner.cpp
   cpp/src/route_planner.cpp
+  cpp/src/route_pool.cpp
   cpp/src/route_search.cpp
   cpp/src/solvers.cpp
   cpp/src/student_t.cpp

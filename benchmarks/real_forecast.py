@@ -116,8 +116,8 @@ def main() -> None:
         f"moved by {FORECAST['forecast_displacement'] / 1000:g} km (sd per axis), seeded per mission. Mission k "
         f"(k < {n}): {WAYPOINTS} waypoints drawn at sea (seed k) in lat {BOX[0]}-{BOX[1]}, lon {BOX[2]} to {BOX[3]}, "
         f"each joined to its 4 nearest; start and target the waypoints nearest the south-west and north-east "
-        f"corners; battery {BATTERY_H:g} h, 5.5 knots; routes by `score_fill`. The robust policy reads 32 forecast "
-        "members (the forecast perturbed again by the same model). Battery use over the completed missions; not "
+        f"corners; battery {BATTERY_H:g} h, 5.5 knots; routes by `score_fill`. The robust policy reads "
+        f"{ap.Scenario().forecast_members} forecast members (the forecast perturbed again by the same model). Battery use over the completed missions; not "
         "started: no route fits the battery with the policy's margins.", "",
         "| policy | completed | battery exhausted | not started | mean battery use |", "|---|---|---|---|---|"]
     for label, (st, u) in result.items():

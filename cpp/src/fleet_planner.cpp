@@ -11,6 +11,7 @@
 
 #include "auvplan/detail/check.hpp"
 #include "auvplan/detail/random.hpp"
+#include "route_pool.hpp"
 #include "route_search.hpp"
 
 namespace auvplan {
@@ -22,6 +23,11 @@ using Clock = std::chrono::steady_clock;
 /// their stops: on Chao's 4-vehicle instances of 100 nodes the mean gap to the best-known scores
 /// was 1.3 % without, 0.9 % at 0.05, 0.27 % at 0.4 and 0.39 % at 1.
 constexpr double kRebuildShare = 0.4;
+
+/// Recombination rounds after the chains, and the steps of each round's set packing (about
+/// 10 ns each).
+constexpr int kRecombinations = 4;
+constexpr long kPackEffort = 2'000'000;
 
 /// The fleet's routes (one walk per vehicle that can start) and who is credited with each node.
 struct Fleet {
@@ -230,7 +236,6 @@ public:
     /// with insertion by score / detour^greed, then `kicks` kicks (fewer when stagnant).
     Fleet chain(const std::vector<std::size_t>& order, double greed, bool spread, int kicks, int patience,
                 std::uint64_t seed, const std::function<void(const Fleet&)>& on_better) {
-        const std::size_t vehicles = contexts_.size();
         Fleet best;
         detail::Rng rng(seed);
         for (auto& c : contexts_) best.walks.push_back(c.fastest_walk());
@@ -239,6 +244,15 @@ public:
         for (std::size_t k : order) improve(best, k, greed, {}, nullptr);
         trade(best);
         if (on_better) on_better(best);
+        return iterate(std::move(best), kicks, patience, rng, on_better);
+    }
+
+    /// The iterated local search from a fleet: `kicks` kicks (fewer when stagnant); every
+    /// trial's routes go to the pool.
+    Fleet iterate(Fleet best, int kicks, int patience, detail::Rng& rng,
+                  const std::function<void(const Fleet&)>& on_better) {
+        const std::size_t vehicles = contexts_.size();
+        remember(best);
         Fleet current = best, trial;
         std::vector<int> removed[2], focus[2];
         const std::vector<int> receiver_focus;  // insertion, then moves next to what it changed
@@ -295,6 +309,7 @@ public:
             if (others_first) refill_kicked();
             // Trades only save time: worth their cost on a trial that scores as much as the current fleet.
             if (trial.score >= current.score) trade(trial);
+            remember(trial);
             // Walk on from a better fleet, or now and then from any; back to the best after a streak.
             if (better(trial, current) || rng.uniform01() < 0.1) current = trial;
             if (better(current, best)) {
@@ -335,6 +350,35 @@ public:
         }
     }
 
+    /// Puts the fleet's routes in the pool, each with the nodes credited to it.
+    void remember(const Fleet& f) {
+        if (pool_ == nullptr) return;
+        for (std::size_t k = 0; k < f.walks.size(); ++k) {
+            credited_.clear();
+            double score = 0.0;
+            for (int v : f.walks[k].nodes)
+                if (f.owner[static_cast<std::size_t>(v)] == static_cast<int>(k)) credited_.push_back(v);
+            std::sort(credited_.begin(), credited_.end());
+            credited_.erase(std::unique(credited_.begin(), credited_.end()), credited_.end());
+            for (int v : credited_) score += scores_[static_cast<std::size_t>(v)];
+            pool_->add(k, f.walks[k], credited_, score);
+        }
+    }
+
+    /// The pool's best pack of routes when it scores more than `than`: each vehicle flies its
+    /// packed walk or its fastest one.
+    bool recombine(const Fleet& than, long effort, Fleet& out) {
+        std::vector<const detail::Walk*> packed;
+        if (pool_ == nullptr || !pool_->pack(than.score, effort, packed)) return false;
+        out = Fleet{};
+        for (std::size_t k = 0; k < contexts_.size(); ++k)
+            out.walks.push_back(packed[k] != nullptr ? *packed[k] : contexts_[k].fastest_walk());
+        credit(out);
+        return out.score > than.score;
+    }
+
+    void set_pool(detail::RoutePool* pool) { pool_ = pool; }
+
     /// Lengthens every walk towards its battery (score_fill) without giving up a node.
     void lengthen(Fleet& f) {
         for (std::size_t k = 0; k < f.walks.size(); ++k) {
@@ -351,10 +395,38 @@ private:
     std::vector<char> excluded_;
     std::vector<char> reachable_;  ///< nodes some vehicle can reach
     std::vector<std::vector<int>> position_;  ///< trade(): per walk, each node's place among its stops, -1 none
+    detail::RoutePool* pool_ = nullptr;
+    std::vector<int> credited_;  ///< remember()'s scratch
     double reachable_score_ = 0.0;
     double total_budget_ = 0.0;
     double tie_weight_ = 0.0;
 };
+
+/// Per context, its vehicle's class: vehicles with the same start, target, battery, edge times
+/// and removed edges can fly each other's routes.
+std::vector<int> vehicle_classes(const FleetRequest& request, const std::vector<std::size_t>& vehicle_of) {
+    std::vector<int> cls(vehicle_of.size());
+    for (std::size_t i = 0; i < vehicle_of.size(); ++i) {
+        const RouteRequest& a = request.vehicles[vehicle_of[i]];
+        cls[i] = static_cast<int>(i);
+        for (std::size_t j = 0; j < i; ++j) {
+            const RouteRequest& b = request.vehicles[vehicle_of[j]];
+            if (a.start == b.start && a.target == b.target && a.budget == b.budget && a.removed_edges == b.removed_edges &&
+                a.edge_times.rows() == b.edge_times.rows() && a.edge_times == b.edge_times) {
+                cls[i] = cls[j];
+                break;
+            }
+        }
+    }
+    // Classes numbered 0, 1, ... in order of first appearance.
+    std::vector<int> number(cls.size(), -1);
+    int next = 0;
+    for (int& c : cls) {
+        if (number[static_cast<std::size_t>(c)] < 0) number[static_cast<std::size_t>(c)] = next++;
+        c = number[static_cast<std::size_t>(c)];
+    }
+    return cls;
+}
 
 }  // namespace
 
@@ -427,6 +499,8 @@ FleetPlan plan_fleet(const OperatingGraph& graph, const FleetRequest& request, c
 
     if (!contexts.empty()) {
         FleetSearch search(contexts, scores, options.objective);
+        detail::RoutePool pool(vehicle_classes(request, vehicle_of), graph.n_nodes());
+        search.set_pool(&pool);
         auto record = [&](const Fleet& f) {
             if (out.progress.empty() || f.score > out.progress.back().score ||
                 (f.score == out.progress.back().score && f.time != out.progress.back().time))
@@ -453,6 +527,17 @@ FleetPlan plan_fleet(const OperatingGraph& graph, const FleetRequest& request, c
                                    });
             if (best.walks.empty() || search.better(f, best)) best = std::move(f);
             if (search.complete(best)) break;
+        }
+        // Recombination: the pool's best pack, searched on from, while that gains.
+        for (int round = 0; round < kRecombinations && !search.expired() && !search.complete(best); ++round) {
+            Fleet packed;
+            if (!search.recombine(best, kPackEffort, packed)) break;
+            detail::Rng chain_rng(rng.next());
+            Fleet f = search.iterate(std::move(packed), options.patience, options.patience, chain_rng, [&](const Fleet& better) {
+                if (search.better(better, best)) record(better);
+            });
+            if (!search.better(f, best)) break;
+            best = std::move(f);
         }
         if (options.objective == RouteObjective::ScoreFill) search.lengthen(best);
         const Status status = search.expired() ? Status::TimeLimit : Status::Converged;

@@ -35,7 +35,9 @@ struct FleetPlannerOptions {
     /// that saves time (on trials that score as much as the current fleet); the kicks are shared
     /// by `restarts` + 1 chains, each built in its own vehicle order and greed (every third, on small
     /// graphs, from walks through seed nodes spread far apart); a chain stops
-    /// early after max(patience, the fleet's route nodes) kicks without a better fleet. On Chao's
+    /// early after max(patience, the fleet's route nodes) kicks without a better fleet. Then the
+    /// routes the kicks produced are recombined: the best pack of them with disjoint nodes, when it
+    /// beats the best fleet, is searched on for `patience` kicks (docs/fleet.md). On Chao's
     /// instances the chains end by patience (6 000 kicks score as 20 000 do); 1 000 waypoints and
     /// 10 vehicles use them all, about 1 ms each.
     int kicks = 6000;
