@@ -109,6 +109,7 @@ bench: python
 	$(VENV)/bin/python benchmarks/fleet_routes.py
 	$(VENV)/bin/python benchmarks/survey_lines.py
 	$(VENV)/bin/python benchmarks/missions.py
+	$(VENV)/bin/python benchmarks/batch.py
 	$(VENV)/bin/python benchmarks/real_forecast.py
 	$(VENV)/bin/python benchmarks/fleet_missions.py
 	$(VENV)/bin/python benchmarks/currents.py

@@ -1,17 +1,17 @@
-"""Mission benchmarks: the paper's 25 missions, re-routing policies under forecast error, batch speed-up.
+"""Mission benchmarks: the paper's 25 missions and the re-routing policies under forecast error.
 
 Usage: python benchmarks/missions.py [--forecast-missions 1000] [--forecast-errors 0.2,0.3] [--sigmas 2.5,3,3.5] [--workers 2]
                                      [--out benchmarks/results/missions.md]
 
 The forecast study flies every policy (paper, reserve, robust over a sweep of robust_sigmas) over
-the same missions and writes a trade-off figure, benchmarks/results/missions_tradeoff.png.
+the same missions and writes a trade-off figure, benchmarks/results/missions_tradeoff.png. The batch
+speed-up is benchmarks/batch.py.
 """
 
 from __future__ import annotations
 
 import argparse
 import platform
-import tempfile
 import time
 from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
@@ -19,7 +19,6 @@ from pathlib import Path
 import numpy as np
 
 import auvplan as ap
-from auvplan.experiment import batch
 
 
 def paper_missions(n: int, **options):
@@ -92,16 +91,6 @@ def tradeoff_figure(studies, path: Path, scenario: str = "Scenario.paper") -> No
     plt.close(fig)
 
 
-def batch_speedup(n: int):
-    times = {}
-    for workers in (1, 2):
-        with tempfile.TemporaryDirectory() as d:
-            t0 = time.perf_counter()
-            batch(ap.Scenario.paper(0), n, Path(d), workers=workers, progress=False)
-            times[workers] = time.perf_counter() - t0
-    return times
-
-
 def headline(rows) -> str:
     use = [r.route_time / r.battery_time for _, r, _ in rows]
     return (f"completed {sum(r.status == 'completed' for _, r, _ in rows)}/{len(rows)}, remaining time >= 0 on "
@@ -159,12 +148,6 @@ def main() -> None:
     lines += [f"![battery use against exhaustion rate]({figure.name})", "",
               "The trade-off: each policy's exhaustion rate and mean battery use; the robust policy over its "
               "setting robust_sigmas.", ""]
-    lines += ["", "## Batch (`auvplan batch`, Scenario.paper(0), missions 0..N-1)", "",
-              "| missions | 1 worker (s) | 2 workers (s) | speed-up |", "|---|---|---|---|"]
-    for m in (8, 40):
-        speed = batch_speedup(m)
-        lines.append(f"| {m} | {speed[1]:.1f} | {speed[2]:.1f} | {speed[1] / speed[2]:.2f}x |")
-    lines.append("")
     text = "\n".join(lines)
     print(text)
     args.out.parent.mkdir(parents=True, exist_ok=True)
