@@ -468,6 +468,25 @@ def _sigterm_as_interrupt():
         signal.signal(signal.SIGTERM, previous)
 
 
+@contextlib.contextmanager
+def _interrupts_held():
+    """Ctrl-C and SIGTERM wait (blocked, not lost) until the block is done: the batch's interrupt
+    handling must see a mission either logged and marked done, or neither. Signals reach Python in
+    the main thread only, so elsewhere nothing needs holding."""
+    import signal
+    import threading
+
+    if threading.current_thread() is not threading.main_thread() or not hasattr(signal, "pthread_sigmask"):
+        yield
+        return
+    held = {signal.SIGINT, signal.SIGTERM}
+    previous = signal.pthread_sigmask(signal.SIG_BLOCK, held)
+    try:
+        yield
+    finally:
+        signal.pthread_sigmask(signal.SIG_SETMASK, previous)
+
+
 def _connect(client_type: Any, scheduler: str) -> Any:
     """A Dask client of the scheduler, or a ValueError naming it. The scheduler is asked who it is
     first, within 10 s: a Client() that meets a peer which accepts but never answers hangs past its
@@ -522,15 +541,16 @@ def _fly_batch(scenario: Scenario, todo: List[int], log: Path, done: Dict[int, D
         # One write() of the whole line on an O_APPEND descriptor: a kill leaves the line there or
         # not (a torn line needs a kill inside the kernel's copy; the reader skips one if met).
         data = (json.dumps(entry) + "\n").encode()
-        fd = os.open(log, os.O_WRONLY | os.O_APPEND | os.O_CREAT, 0o644)
-        try:
-            written = 0
-            while written < len(data):
-                written += os.write(fd, data[written:])
-            os.fsync(fd)
-        finally:
-            os.close(fd)
-        done[entry["mission"]] = entry
+        with _interrupts_held():  # a Ctrl-C between the write and `done` would record the mission again
+            fd = os.open(log, os.O_WRONLY | os.O_APPEND | os.O_CREAT, 0o644)
+            try:
+                written = 0
+                while written < len(data):
+                    written += os.write(fd, data[written:])
+                os.fsync(fd)
+            finally:
+                os.close(fd)
+            done[entry["mission"]] = entry
 
     try:
         with _sigterm_as_interrupt():

@@ -135,6 +135,34 @@ def test_ctrl_c_stops_a_batch_cleanly_with_every_finished_mission_kept(tmp_path)
     assert 2 <= len(entries) < 40
 
 
+def test_a_ctrl_c_while_a_mission_is_logged_records_it_once(tmp_path, monkeypatch):
+    # The Ctrl-C lands inside the log's fsync, after the line is written: the interrupt handling,
+    # which records the finished missions, must not write that one again.
+    import os as _os
+    import signal
+
+    from auvplan.experiment import BatchInterrupted
+
+    s = ap.Scenario.paper(3)
+    s.n_nodes = 25
+    s.battery_time = 4000.0
+    real_fsync = _os.fsync
+    sent = []
+
+    def fsync_then_ctrl_c(fd):
+        real_fsync(fd)
+        if not sent and _os.readlink(f"/proc/self/fd/{fd}").endswith("missions.jsonl"):
+            sent.append(True)
+            _os.kill(_os.getpid(), signal.SIGINT)
+
+    monkeypatch.setattr(_os, "fsync", fsync_then_ctrl_c)
+    with pytest.raises(BatchInterrupted):
+        batch(s, 6, tmp_path, workers=2, progress=False)
+    entries = lines(tmp_path / "missions.jsonl")
+    assert sent and entries
+    assert len({e["mission"] for e in entries}) == len(entries)
+
+
 def test_workers_die_with_a_killed_batch(tmp_path):
     import signal
     import subprocess
