@@ -35,8 +35,9 @@ def main() -> None:
              f"Produced by `python benchmarks/batch.py --missions {args.missions}` (auvplan {ap.__version__}, Python "
              f"{platform.python_version()}, {platform.machine()}, {os.cpu_count()} cores). `auvplan batch` of "
              f"Scenario.paper(0), missions 0..N-1, policy {ap.Scenario().policy} (the default); wall time of the whole "
-             "batch, the workers' start-up included.", "",
+             "batch, the workers' start-up included, after a warm-up batch of one mission.", "",
              "| missions | 1 worker (s) | 2 workers (s) | speed-up |", "|---|---|---|---|"]
+    batch_seconds(1, 1)  # warm-up: the first batch of a process pays for its imports and caches
     for n in (int(m) for m in args.missions.split(",")):
         one, two = batch_seconds(n, 1), batch_seconds(n, 2)
         lines.append(f"| {n} | {one:.1f} | {two:.1f} | {one / two:.2f}x |")
