@@ -13,6 +13,7 @@
 #include "auvplan/detail/random.hpp"
 #include "route_pool.hpp"
 #include "route_search.hpp"
+#include "tail_exchange.hpp"
 
 namespace auvplan {
 
@@ -100,8 +101,9 @@ public:
 
     /// Moves between routes, which the single-route search cannot make: a stop of one walk goes
     /// to the cheapest gap of another when that saves time, and two walks trade a stop each (in
-    /// each other's place) when that saves time; the walks that gave a stop up are refilled by
-    /// insertion (they have time to spare now). Returns whether anything moved.
+    /// each other's place) when that saves time, and walks with the same target exchange their
+    /// tails when that saves time; the walks that gave stops up are refilled by insertion (they
+    /// have time to spare now). Returns whether anything moved.
     bool trade(Fleet& f) {
         const std::size_t walks = f.walks.size();
         if (walks < 2 || expired()) return false;
@@ -217,10 +219,43 @@ public:
                     --p;  // the stop now at p is new
                 }
             }
+        if (tail_exchange(stops, apply)) {
+            std::fill(gave.begin(), gave.end(), 1);
+            any = true;
+        }
         for (std::size_t k = 0; k < walks; ++k) index(k, -1);
         const std::vector<int> insertion_only;
         for (std::size_t k = 0; k < walks; ++k)
             if (gave[k]) improve(f, k, 1.0, {}, &insertion_only);
+        return any;
+    }
+
+    /// Tail exchanges (see tail_exchange.hpp) between walks with the same target, each pair's
+    /// best, while they save time (at most four passes). For walks whose legs are all known: a
+    /// pair costs a table look-up per pair of their stops.
+    template <class Apply>
+    bool tail_exchange(std::vector<std::vector<int>>& stops, Apply& apply) {
+        constexpr double kTiny = 1e-9;
+        bool any = false;
+        for (int pass = 0; pass < 4; ++pass) {
+            bool moved = false;
+            for (std::size_t a = 0; a < stops.size(); ++a)
+                for (std::size_t b = a + 1; b < stops.size(); ++b) {
+                    if (expired()) return any;
+                    const auto& ca = contexts_[a];
+                    const auto& cb = contexts_[b];
+                    if (ca.target() != cb.target() || !ca.scans_everything() || !cb.scans_everything()) continue;
+                    detail::TailCut cut;
+                    if (!detail::best_tail_exchange(stops[a], stops[b], [&](int u, int v) { return ca.leg_time(u, v); },
+                                                    [&](int u, int v) { return cb.leg_time(u, v); },
+                                                    ca.budget() * (1 + 1e-12), cb.budget() * (1 + 1e-12), kTiny, cut))
+                        continue;
+                    if (apply(a, detail::joined_at(stops[a], cut.a, stops[b], cut.b), b,
+                              detail::joined_at(stops[b], cut.b, stops[a], cut.a)))
+                        moved = any = true;
+                }
+            if (!moved) break;
+        }
         return any;
     }
 

@@ -1,15 +1,17 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-set(AUVPLAN_CPP_TESTS bspline current curvilinear_current error fleet_mission fleet_planner graph kinematics local_planner mission obstacles optimizers path_problem reference_planner route_planner route_pool student_t threads units vehicle)
+set(AUVPLAN_CPP_TESTS bspline current curvilinear_current error fleet_mission fleet_planner graph kinematics local_planner mission obstacles optimizers path_problem reference_planner route_planner route_pool student_t tail_exchange threads units vehicle)
 foreach(name IN LISTS AUVPLAN_CPP_TESTS)
   add_executable(test_${name} test_${name}.cpp)
   target_link_libraries(test_${name} PRIVATE auvplan::auvplan GTest::gtest GTest::gtest_main)
   target_compile_options(test_${name} PRIVATE -Wall -Wextra -Wpedantic)
   gtest_discover_tests(test_${name} TEST_PREFIX "${name}.")
 endforeach()
-# The route pool is internal to the fleet planner: its test reads the library's own headers.
+# The route pool and the tail exchange are internal to the fleet planner: their tests read the
+# library's own headers.
 target_include_directories(test_route_pool PRIVATE ${PROJECT_SOURCE_DIR}/cpp/src)
+target_include_directories(test_tail_exchange PRIVATE ${PROJECT_SOURCE_DIR}/cpp/src)
 find_package(Threads REQUIRED)
 target_link_libraries(test_optimizers PRIVATE Threads::Threads)
 target_link_libraries(test_threads PRIVATE Threads::Threads)
