@@ -24,9 +24,11 @@ void bind_fleet_planner(py::module_& m) {
             "objective", [](const FleetPlannerOptions& o) { return to_string(o.objective); },
             [](FleetPlannerOptions& o, const std::string& name) { o.objective = route_objective_from_string(name); },
             "'score' (the most node score; ties to the shorter routes) or 'score_fill' (then the batteries filled)")
-        .def_readwrite("kicks", &FleetPlannerOptions::kicks, "Iterated local search kicks, shared by the chains")
+        .def_readwrite("kicks", &FleetPlannerOptions::kicks,
+                       "Iterated local search kicks, shared by the chains (-1: 1 000 per chain)")
         .def_readwrite("restarts", &FleetPlannerOptions::restarts,
-                       "Further chains, each building the routes in its own vehicle order and greed")
+                       "Further chains, each building the routes in its own vehicle order and greed (-1: 17 on "
+                       "graphs whose vehicles reach at most 120 nodes, else 5)")
         .def_readwrite("patience", &FleetPlannerOptions::patience,
                        "A chain stops after max(patience, the fleet's route nodes) kicks without a better fleet")
         .def_readwrite("time_limit", &FleetPlannerOptions::time_limit,

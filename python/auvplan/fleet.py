@@ -69,8 +69,9 @@ def plan_fleet(
         optionally ``removed_edges``, ``collected``, ``delays``.
     objective: "score" (ties to the shorter routes) or "score_fill" (ties to the fuller batteries).
     collected: nodes the fleet has already collected (their scores count for no vehicle).
-    options: kicks, restarts, patience (the iterated local search's effort) and time_limit (s: it
-        bounds the whole call; the best fleet found by then is returned).
+    options: kicks, restarts, patience (the iterated local search's effort; by default 18
+        chains of 1 000 kicks when every vehicle reaches at most 120 nodes, else 6) and time_limit
+        (s: it bounds the whole call; the best fleet found by then is returned).
     A vehicle whose fastest start -> target path does not fit its battery gets an "infeasible"
     route with the reason and no nodes; the others are planned. Deterministic for a seed.
     """

@@ -269,7 +269,15 @@ TEST(FleetPlanner, BadInputIsNamed) {
     o.objective = RouteObjective::TimeFit;
     EXPECT_THROW(plan_fleet(g, request, o), std::invalid_argument);
     o = {};
-    o.kicks = -1;
+    o.kicks = -2;  // -1 is the default (by the graph)
+    try {
+        plan_fleet(g, request, o);
+        FAIL() << "kicks = -2 was accepted";
+    } catch (const std::invalid_argument& e) {
+        EXPECT_NE(std::string(e.what()).find("kicks"), std::string::npos) << e.what();
+    }
+    o = {};
+    o.restarts = -2;
     EXPECT_THROW(plan_fleet(g, request, o), std::invalid_argument);
     o = {};
     o.time_limit = 0.0;

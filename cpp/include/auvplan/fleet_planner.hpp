@@ -31,17 +31,20 @@ struct FleetPlannerOptions {
     RouteObjective objective = RouteObjective::Score;
     /// Iterated local search over the fleet: a kick removes stops from one or two routes (in
     /// 40 % of the kicks all of them), then the kicked routes and up to three others (which may
-    /// take what was removed) are searched again, and stops move or swap between routes where
-    /// that saves time (on trials that score as much as the current fleet); the kicks are shared
-    /// by `restarts` + 1 chains, each built in its own vehicle order and greed (every third, on small
-    /// graphs, from walks through seed nodes spread far apart); a chain stops
-    /// early after max(patience, the fleet's route nodes) kicks without a better fleet. Then the
-    /// routes the kicks produced are recombined: the best pack of them with disjoint nodes, when it
-    /// beats the best fleet, is searched on for `patience` kicks (docs/fleet.md). On Chao's
-    /// instances the chains end by patience (6 000 kicks score as 20 000 do); 1 000 waypoints and
-    /// 10 vehicles use them all, about 1 ms each.
-    int kicks = 6000;
-    int restarts = 5;
+    /// take what was removed) are searched again; on graphs whose legs are all known the nodes no
+    /// route collects are then exchanged for stops across the routes, and stops move or swap
+    /// between routes where that saves time (on trials that score as much as the current fleet).
+    /// The kicks are shared by `restarts` + 1 chains, each built in its own vehicle order and
+    /// greed (every third, on small graphs, from walks through seed nodes spread far apart); a
+    /// chain stops early after max(patience, the fleet's route nodes) kicks without a better
+    /// fleet. Then the routes the kicks produced are recombined: the best pack of them with
+    /// disjoint nodes, when it beats the best fleet, is searched on for `patience` kicks
+    /// (docs/fleet.md).
+    /// -1 (the defaults): by the graph. restarts 17 when every vehicle's reachable nodes are at
+    /// most 120 (the legs are all known: a kick costs about 0.1 ms on Chao's instances), else 5
+    /// (1 000 waypoints and 10 vehicles: about 1 ms a kick); kicks 1 000 per chain.
+    int kicks = -1;
+    int restarts = -1;
     int patience = 400;
     /// Bounds the whole call's wall time (s); the best fleet found so far is returned.
     double time_limit = std::numeric_limits<double>::infinity();
