@@ -14,6 +14,7 @@
 #include "route_pool.hpp"
 #include "route_search.hpp"
 #include "tail_exchange.hpp"
+#include "uncollected_exchange.hpp"
 
 namespace auvplan {
 
@@ -69,10 +70,8 @@ public:
             if (scores_[v] > 0.0) smallest = std::min(smallest, scores_[v]);
         }
         for (const auto& c : contexts_) total_budget_ += c.budget();
-        xs_.stops.resize(contexts_.size());
-        xs_.gap.resize(contexts_.size());
-        xs_.skip.resize(contexts_.size());
-        xs_.eject.resize(contexts_.size());
+        exchange_stops_.resize(contexts_.size());
+        exchange_room_.resize(contexts_.size());
         for (std::size_t v = 0; v < n; ++v)
             if (reachable_[v] && scores_[v] > 0.0) by_score_.push_back(static_cast<int>(v));
         std::stable_sort(by_score_.begin(), by_score_.end(),
@@ -160,8 +159,8 @@ public:
         };
         // The stops of walk a a move of v may go next to: the other walks' stops among v's
         // kTradeNear nearest, found once per v through the walk credited with each (every gap of
-        // every walk cost a search per leg on long routes, and on small graphs a tenth of the
-        // time for no better fleets).
+        // every walk cost a search per leg on long routes, and on small graphs 10 % more time for
+        // the same fleets).
         std::vector<std::size_t> candidates;
         std::vector<std::pair<std::size_t, std::size_t>> near_pairs;  // (walk, place) near v
         auto find_near = [&](std::size_t b, int v) {
@@ -275,141 +274,42 @@ public:
         return any;
     }
 
-    /// Exchanges with the nodes no walk collects: such a node u goes into walk a in place of a
-    /// stop v of a (at v's place or at u's cheapest other gap), and v either moves to the cheapest
-    /// gap of another walk that has the time for it (the fleet gains u's score) or is dropped
-    /// (when u scores more, or as much in less time). The single-route search exchanges a stop for
-    /// a node only in the stop's place and sees one walk; trade() only saves time. The move that
-    /// gains the most (then adds the least time) is applied while one gains, at most eight times.
-    /// For walks whose legs are all known: a pass costs a few look-ups per (node, stop).
+    /// Exchanges with the nodes no walk collects (see uncollected_exchange.hpp), the best while one
+    /// gains, at most eight. For walks whose legs are all known.
     bool exchange_uncollected(Fleet& f) {
         const std::size_t walks = f.walks.size();
         for (const auto& c : contexts_)
             if (!c.scans_everything()) return false;
-        constexpr double kInf = std::numeric_limits<double>::infinity();
         constexpr double kTiny = 1e-9;
         auto leg = [&](std::size_t k, int a, int b) { return contexts_[k].leg_time(a, b); };
-        auto room = [&](std::size_t k) { return contexts_[k].budget() * (1 + 1e-12) - f.walks[k].time; };
+        auto can_reach = [&](std::size_t k, int v) { return contexts_[k].can_reach(v); };
+        auto fits = [&](std::size_t k, const detail::Walk& w) { return w.time <= contexts_[k].budget() * (1 + 1e-12); };
         bool any = false;
         for (int pass = 0; pass < 8 && !expired(); ++pass) {
-            // Per walk: its stops, each gap's leg, and per interior stop the leg that skips it.
-            for (std::size_t a = 0; a < walks; ++a) {
-                std::vector<int>& sa = xs_.stops[a];
-                sa = contexts_[a].stops(f.walks[a]);
-                xs_.eject[a].assign(sa.size(), Eject{});
-                xs_.gap[a].assign(sa.size(), 0.0);
-                xs_.skip[a].assign(sa.size(), 0.0);
-                for (std::size_t q = 0; q + 1 < sa.size(); ++q) xs_.gap[a][q] = leg(a, sa[q], sa[q + 1]);
-                for (std::size_t p = 1; p + 1 < sa.size(); ++p) xs_.skip[a][p] = leg(a, sa[p - 1], sa[p + 1]);
+            for (std::size_t k = 0; k < walks; ++k) {
+                exchange_stops_[k] = contexts_[k].stops(f.walks[k]);
+                exchange_room_[k] = contexts_[k].budget() * (1 + 1e-12) - f.walks[k].time;
             }
-            auto saving = [&](std::size_t a, std::size_t p) { return xs_.gap[a][p - 1] + xs_.gap[a][p] - xs_.skip[a][p]; };
-            // Where a credited stop would go if ejected: the walk where it adds the least time,
-            // found when first asked (most stops never are).
-            auto ejected = [&](std::size_t a, std::size_t p) -> const Eject& {
-                Eject& e = xs_.eject[a][p];
-                if (e.walk != Eject::kUnknown) return e;
-                e.walk = -1;
-                const int v = xs_.stops[a][p];
-                for (std::size_t b = 0; b < walks; ++b) {
-                    if (b == a || !contexts_[b].can_reach(v)) continue;
-                    const std::vector<int>& sb = xs_.stops[b];
-                    if (std::find(sb.begin(), sb.end(), v) != sb.end()) {  // b visits v already
-                        e = Eject{static_cast<int>(b), 0, 0.0};
-                        break;
-                    }
-                    for (std::size_t q = 0; q + 1 < sb.size(); ++q) {
-                        const double d = leg(b, sb[q], v) + leg(b, v, sb[q + 1]) - xs_.gap[b][q];
-                        if (d <= room(b) && d < e.cost) e = Eject{static_cast<int>(b), q + 1, d};
-                    }
-                }
-                return e;
-            };
-            // The best move: the node u, the walk a it joins, the stop p of a it displaces and
-            // u's place (p: v's own; else u goes before stops[q]).
-            double best_gain = -1.0, best_added = kInf;
-            int best_u = -1;
-            std::size_t best_a = 0, best_p = 0, best_q = 0;
-            bool best_moves = false;  // v to another walk, else dropped
-            for (int u : by_score_) {  // the highest scores first: the rest cannot gain more
-                const double su = scores_[static_cast<std::size_t>(u)];
-                if (su < best_gain) break;
-                if (f.owner[static_cast<std::size_t>(u)] >= 0) continue;
-                for (std::size_t a = 0; a < walks; ++a) {
-                    if (!contexts_[a].can_reach(u)) continue;
-                    const std::vector<int>& sa = xs_.stops[a];
-                    std::vector<double>& in = xs_.in;    // leg(stops[q], u)
-                    std::vector<double>& out = xs_.out;  // leg(u, stops[q])
-                    in.resize(sa.size());
-                    out.resize(sa.size());
-                    for (std::size_t q = 0; q < sa.size(); ++q) in[q] = leg(a, sa[q], u), out[q] = leg(a, u, sa[q]);
-                    // u's three cheapest gaps: displacing a stop spoils at most two of them.
-                    std::size_t top[3] = {0, 0, 0};
-                    double top_cost[3] = {kInf, kInf, kInf};
-                    for (std::size_t q = 0; q + 1 < sa.size(); ++q) {
-                        double d = in[q] + out[q + 1] - xs_.gap[a][q];
-                        std::size_t at = q;
-                        for (int i = 0; i < 3; ++i)
-                            if (d < top_cost[i]) std::swap(d, top_cost[i]), std::swap(at, top[i]);
-                    }
-                    for (std::size_t p = 1; p + 1 < sa.size(); ++p) {
-                        const int v = sa[p];
-                        if (f.owner[static_cast<std::size_t>(v)] != static_cast<int>(a)) continue;
-                        double ins = in[p - 1] + out[p + 1] - xs_.skip[a][p];
-                        std::size_t q = p;
-                        for (int i = 0; i < 3; ++i)
-                            if (top[i] + 1 != p && top[i] != p) {
-                                if (top_cost[i] < ins) ins = top_cost[i], q = top[i] + 1;
-                                break;
-                            }
-                        const double change = ins - saving(a, p);  // walk a's time
-                        if (!(change <= room(a))) continue;
-                        // v dropped: a gain when u scores more, or as much in less time.
-                        const double dropped = su - scores_[static_cast<std::size_t>(v)];
-                        double gain = dropped > 0.0 || (dropped == 0.0 && change < -kTiny) ? dropped : -1.0;
-                        double added = change;
-                        bool moves = false;
-                        // v to another walk: u's whole score, worth the look-up when it may be the best.
-                        if (su > gain && su >= best_gain) {
-                            const Eject& e = ejected(a, p);
-                            if (e.walk >= 0) gain = su, added = change + e.cost, moves = true;
-                        }
-                        if (gain < 0.0) continue;
-                        if (gain > best_gain || (gain == best_gain && added < best_added)) {
-                            best_gain = gain, best_added = added, best_moves = moves;
-                            best_u = u, best_a = a, best_p = p, best_q = q;
-                        }
-                    }
-                }
-            }
-            if (best_u < 0) break;
-            // Apply it, the walks rebuilt from their stops and checked; kept only when it gains.
-            std::vector<int> new_a = xs_.stops[best_a];
-            const int v = new_a[best_p];
-            if (best_q == best_p) {
-                new_a[best_p] = best_u;
-            } else {
-                new_a.insert(new_a.begin() + static_cast<std::ptrdiff_t>(best_q), best_u);
-                new_a.erase(new_a.begin() + static_cast<std::ptrdiff_t>(best_p + (best_q < best_p ? 1 : 0)));
-            }
-            const Eject& e = xs_.eject[best_a][best_p];
-            const bool moves = best_moves && e.at > 0;  // at 0: the other walk visits v already
-            detail::Walk wa, wb;
-            if (!contexts_[best_a].walk_through_stops(new_a, wa) || wa.time > contexts_[best_a].budget() * (1 + 1e-12))
+            detail::UncollectedMove m;
+            if (!exchange_.best(exchange_stops_, leg, can_reach, exchange_room_, f.owner, scores_, by_score_, kTiny, m))
                 break;
-            const std::size_t b = moves ? static_cast<std::size_t>(e.walk) : best_a;
-            if (moves) {
-                std::vector<int> new_b = xs_.stops[b];
-                new_b.insert(new_b.begin() + static_cast<std::ptrdiff_t>(e.at), v);
-                if (!contexts_[b].walk_through_stops(new_b, wb) || wb.time > contexts_[b].budget() * (1 + 1e-12)) break;
-            }
+            // The walks rebuilt from their new stops and checked; kept only when the fleet gains.
+            const std::size_t a = m.walk;
+            const bool moves = m.to_walk >= 0 && m.to_place > 0;
+            const std::size_t b = moves ? static_cast<std::size_t>(m.to_walk) : a;
+            std::vector<int> new_a = exchange_stops_[a], new_b = exchange_stops_[b];
+            detail::UncollectedExchange::apply(m, new_a, moves ? &new_b : nullptr);
+            detail::Walk wa, wb;
+            if (!contexts_[a].walk_through_stops(new_a, wa) || !fits(a, wa)) break;
+            if (moves && (!contexts_[b].walk_through_stops(new_b, wb) || !fits(b, wb))) break;
             const double score_before = f.score, time_before = f.time;
-            detail::Walk old_a = f.walks[best_a], old_b = f.walks[b];
-            f.walks[best_a] = std::move(wa);
+            detail::Walk old_a = f.walks[a], old_b = f.walks[b];
+            f.walks[a] = std::move(wa);
             if (moves) f.walks[b] = std::move(wb);
             credit(f);
             if (!(f.score > score_before || (f.score == score_before && f.time < time_before - kTiny))) {
                 f.walks[b] = std::move(old_b);
-                f.walks[best_a] = std::move(old_a);
+                f.walks[a] = std::move(old_a);
                 credit(f);
                 break;
             }
@@ -593,21 +493,9 @@ private:
     std::vector<std::vector<int>> position_;  ///< trade(): per walk, each node's place among its stops, -1 none
     detail::RoutePool* pool_ = nullptr;
     std::vector<int> credited_;  ///< remember()'s scratch
-    /// exchange_uncollected(): where a stop would go if ejected from its walk.
-    struct Eject {
-        static constexpr int kUnknown = -2;
-        int walk = kUnknown;  ///< the walk that would take it, -1 none, kUnknown not asked yet
-        std::size_t at = 0;   ///< its place there; 0: the walk visits it already
-        double cost = std::numeric_limits<double>::infinity();  ///< the time it adds there
-    };
-    /// exchange_uncollected()'s scratch: per walk its stops, each gap's leg, per interior stop
-    /// the leg that skips it and its Eject; a node's legs from and to each stop.
-    struct ExchangeScratch {
-        std::vector<std::vector<int>> stops;
-        std::vector<std::vector<double>> gap, skip;
-        std::vector<std::vector<Eject>> eject;
-        std::vector<double> in, out;
-    } xs_;
+    detail::UncollectedExchange exchange_;  ///< exchange_uncollected()'s search and scratch
+    std::vector<std::vector<int>> exchange_stops_;
+    std::vector<double> exchange_room_;
     double reachable_score_ = 0.0;
     double total_budget_ = 0.0;
     double tie_weight_ = 0.0;

@@ -1,7 +1,7 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-set(AUVPLAN_CPP_TESTS bspline current curvilinear_current error fleet_mission fleet_planner graph kinematics local_planner mission obstacles optimizers path_problem reference_planner route_planner route_pool student_t tail_exchange threads units vehicle)
+set(AUVPLAN_CPP_TESTS bspline current curvilinear_current error fleet_mission fleet_planner graph kinematics local_planner mission obstacles optimizers path_problem reference_planner route_planner route_pool student_t tail_exchange threads uncollected_exchange units vehicle)
 foreach(name IN LISTS AUVPLAN_CPP_TESTS)
   add_executable(test_${name} test_${name}.cpp)
   target_link_libraries(test_${name} PRIVATE auvplan::auvplan GTest::gtest GTest::gtest_main)
@@ -12,6 +12,7 @@ endforeach()
 # library's own headers.
 target_include_directories(test_route_pool PRIVATE ${PROJECT_SOURCE_DIR}/cpp/src)
 target_include_directories(test_tail_exchange PRIVATE ${PROJECT_SOURCE_DIR}/cpp/src)
+target_include_directories(test_uncollected_exchange PRIVATE ${PROJECT_SOURCE_DIR}/cpp/src)
 find_package(Threads REQUIRED)
 target_link_libraries(test_optimizers PRIVATE Threads::Threads)
 target_link_libraries(test_threads PRIVATE Threads::Threads)

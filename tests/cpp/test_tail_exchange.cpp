@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "tail_exchange.hpp"
+#include "plane_points.hpp"
 
 using auvplan::detail::best_tail_exchange;
 using auvplan::detail::joined_at;
@@ -13,15 +14,7 @@ using auvplan::detail::TailCut;
 
 namespace {
 
-struct Points {
-    std::vector<double> x, y;
-    double leg(int u, int v, double speed) const { return std::hypot(x[u] - x[v], y[u] - y[v]) / speed; }
-    double time(const std::vector<int>& stops, double speed) const {
-        double t = 0.0;
-        for (std::size_t i = 1; i < stops.size(); ++i) t += leg(stops[i - 1], stops[i], speed);
-        return t;
-    }
-};
+using Points = auvplan::test_support::PlanePoints;
 
 }  // namespace
 
