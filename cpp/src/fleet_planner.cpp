@@ -69,7 +69,10 @@ public:
             if (reachable_[v]) reachable_score_ += scores_[v];
             if (scores_[v] > 0.0) smallest = std::min(smallest, scores_[v]);
         }
-        for (const auto& c : contexts_) total_budget_ += c.budget();
+        for (const auto& c : contexts_) {
+            total_budget_ += c.budget();
+            all_legs_known_ = all_legs_known_ && c.scans_everything();
+        }
         exchange_stops_.resize(contexts_.size());
         exchange_room_.resize(contexts_.size());
         for (std::size_t v = 0; v < n; ++v)
@@ -277,9 +280,8 @@ public:
     /// Exchanges with the nodes no walk collects (see uncollected_exchange.hpp), the best while one
     /// gains, at most eight. For walks whose legs are all known.
     bool exchange_uncollected(Fleet& f) {
+        if (!all_legs_known_) return false;
         const std::size_t walks = f.walks.size();
-        for (const auto& c : contexts_)
-            if (!c.scans_everything()) return false;
         constexpr double kTiny = 1e-9;
         auto leg = [&](std::size_t k, int a, int b) { return contexts_[k].leg_time(a, b); };
         auto can_reach = [&](std::size_t k, int v) { return contexts_[k].can_reach(v); };
@@ -324,6 +326,8 @@ public:
     }
     bool better(const Fleet& a, const Fleet& b) const { return cost(a) < cost(b); }
     bool complete(const Fleet& f) const { return f.score >= reachable_score_; }
+    /// Whether every vehicle's legs are all known (few reachable nodes: a kick costs little).
+    bool all_legs_known() const { return all_legs_known_; }
     bool expired() const { return contexts_.front().expired(); }
 
     /// One chain: the walks built in `order` (spread: each through a seed node of its own first)
@@ -499,6 +503,7 @@ private:
     double reachable_score_ = 0.0;
     double total_budget_ = 0.0;
     double tie_weight_ = 0.0;
+    bool all_legs_known_ = true;
 };
 
 /// Per context, its vehicle's class: vehicles with the same start, target, battery, edge times
@@ -609,11 +614,11 @@ FleetPlan plan_fleet(const OperatingGraph& graph, const FleetRequest& request, c
         // the seed (a vehicle built first takes the best nodes near it; the order decides who
         // serves what).
         // The effort by the graph where not given: on small graphs, whose legs are all known, a
-        // kick costs a tenth of what it costs on 1 000 waypoints, and 18 chains reach the best-known
-        // scores of Chao's instances where 6 miss a quarter of them (docs/fleet.md).
-        bool small = true;
-        for (const auto& c : contexts) small = small && c.scans_everything();
-        const int restarts = options.restarts >= 0 ? options.restarts : small ? kSmallGraphRestarts : kRestarts;
+        // kick costs a tenth of what it costs on 1 000 waypoints; on Chao's sets 4, 5 and 7, 18
+        // chains reach 179-180 of the 198 best-known scores where 6 reach 168-175 (docs/fleet.md).
+        const int restarts = options.restarts >= 0 ? options.restarts
+                             : search.all_legs_known() ? kSmallGraphRestarts
+                                                       : kRestarts;
         const int kicks = options.kicks >= 0 ? options.kicks : kKicksPerChain * (restarts + 1);
         const int chains = std::max(1, std::min(restarts + 1, std::max(1, kicks)));
         detail::Rng rng(options.seed ^ 0x2545f4914f6cdd1dULL);
